@@ -1,0 +1,709 @@
+/* The built-in sedan: a parametric body-in-white quad shell mesh. The side profile is
+ * a polyline with circular fillets; a band swept along it across the width (with
+ * rounded shoulders) makes the nose, hood, glass, roof, deck and tail; two side blocks
+ * bounded by the band's edges and a bottom line with the wheel arches cut out make
+ * the sides. Each block is structured: transfinite interpolation, then Winslow
+ * smoothing (Thompson, Warsi & Mastin, "Numerical grid generation", 1985) so the side
+ * elements stay near-orthogonal where the panel narrows over the arches.
+ * Depends on mc/templates.h, mc/mesh.h and libm. */
+#include "mc/templates.h"
+
+#include <math.h>
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#include <stdlib.h>
+#include <string.h>
+
+const char *const mc_sedan_codes[MC_SEDAN_CODE_COUNT] = {
+    "front_bottom", "nose", "hood_front", "windshield_base", "roof_front", "roof_rear", "deck", "tail",
+    "rear_bottom", "front_arch", "rear_arch", "front_arch_front", "front_arch_rear", "rear_arch_front",
+    "rear_arch_rear"};
+
+/* ---- 2-D paths of lines and arcs, evaluated by arc length ---- */
+
+typedef struct prim {
+    int arc;
+    double a[2], b[2];        /* line ends */
+    double c[2], r, t0, sweep; /* arc: centre, radius, start angle, signed sweep */
+    double len;
+} prim;
+
+#define MAX_PRIMS 40
+typedef struct path {
+    prim p[MAX_PRIMS];
+    int n;
+    double total;
+} path;
+
+static void path_line(path *ph, const double *a, const double *b)
+{
+    prim *q = &ph->p[ph->n++];
+    memset(q, 0, sizeof *q);
+    memcpy(q->a, a, sizeof q->a);
+    memcpy(q->b, b, sizeof q->b);
+    q->len = hypot(b[0] - a[0], b[1] - a[1]);
+    ph->total += q->len;
+}
+
+static void path_arc(path *ph, const double *c, double r, double t0, double sweep)
+{
+    prim *q = &ph->p[ph->n++];
+    memset(q, 0, sizeof *q);
+    q->arc = 1;
+    memcpy(q->c, c, sizeof q->c);
+    q->r = r;
+    q->t0 = t0;
+    q->sweep = sweep;
+    q->len = fabs(sweep) * r;
+    ph->total += q->len;
+}
+
+/* Point and unit tangent at arc length s (clamped to the path). */
+static void path_eval(const path *ph, double s, double *pt, double *tan)
+{
+    if (s < 0)
+        s = 0;
+    int i = 0;
+    while (i < ph->n - 1 && s > ph->p[i].len) {
+        s -= ph->p[i].len;
+        i++;
+    }
+    const prim *q = &ph->p[i];
+    if (s > q->len)
+        s = q->len;
+    if (!q->arc) {
+        double u = q->len > 0 ? s / q->len : 0;
+        pt[0] = q->a[0] + u * (q->b[0] - q->a[0]);
+        pt[1] = q->a[1] + u * (q->b[1] - q->a[1]);
+        if (tan) {
+            tan[0] = (q->b[0] - q->a[0]) / q->len;
+            tan[1] = (q->b[1] - q->a[1]) / q->len;
+        }
+    } else {
+        double sg = q->sweep >= 0 ? 1 : -1;
+        double t = q->t0 + sg * s / q->r;
+        pt[0] = q->c[0] + q->r * cos(t);
+        pt[1] = q->c[1] + q->r * sin(t);
+        if (tan) {
+            tan[0] = -sg * sin(t);
+            tan[1] = sg * cos(t);
+        }
+    }
+}
+
+/* Builds a path through vertices v (m of them) with fillets of radius R[i] at the
+ * interior vertices; mid[i] receives the arc length of each vertex's feature point
+ * (the fillet's middle; the ends for the first and last). Returns 0 if a fillet does
+ * not fit its segments. */
+static int fillet_path(const double (*v)[2], const double *R, int m, path *ph, double *mid)
+{
+    memset(ph, 0, sizeof *ph);
+    double cur[2] = {v[0][0], v[0][1]};
+    mid[0] = 0;
+    double prev_t = 0;
+    for (int i = 1; i < m - 1; i++) {
+        double d1[2] = {v[i][0] - v[i - 1][0], v[i][1] - v[i - 1][1]};
+        double d2[2] = {v[i + 1][0] - v[i][0], v[i + 1][1] - v[i][1]};
+        double l1 = hypot(d1[0], d1[1]), l2 = hypot(d2[0], d2[1]);
+        d1[0] /= l1;
+        d1[1] /= l1;
+        d2[0] /= l2;
+        d2[1] /= l2;
+        double cr = d1[0] * d2[1] - d1[1] * d2[0];
+        double dt = d1[0] * d2[0] + d1[1] * d2[1];
+        double theta = atan2(fabs(cr), dt);
+        double t = R[i] * tan(theta / 2);
+        if (t + prev_t > l1 + 1e-9 || t > l2)
+            return 0;
+        double T1[2] = {v[i][0] - t * d1[0], v[i][1] - t * d1[1]};
+        path_line(ph, cur, T1);
+        double sg = cr >= 0 ? 1 : -1;
+        double nrm[2] = {-sg * d1[1], sg * d1[0]}; /* towards the centre */
+        double c[2] = {T1[0] + R[i] * nrm[0], T1[1] + R[i] * nrm[1]};
+        double t0 = atan2(T1[1] - c[1], T1[0] - c[0]);
+        double before = ph->total;
+        path_arc(ph, c, R[i], t0, sg * theta);
+        mid[i] = before + 0.5 * R[i] * theta;
+        cur[0] = v[i][0] + t * d2[0];
+        cur[1] = v[i][1] + t * d2[1];
+        prev_t = t;
+    }
+    path_line(ph, cur, v[m - 1]);
+    mid[m - 1] = ph->total;
+    return 1;
+}
+
+/* ---- the body's geometry ---- */
+
+enum { P_FRONT_BOTTOM, P_NOSE, P_HOOD_FRONT, P_WS_BASE, P_ROOF_FRONT, P_ROOF_REAR, P_DECK, P_TAIL, P_REAR_BOTTOM, P_COUNT };
+
+typedef struct body {
+    mc_sedan_params p;
+    path top;            /* upper profile P, front bottom to rear bottom, clockwise */
+    double feat_s[P_COUNT];
+    double r;            /* shoulder radius */
+    double arch_c[2][2]; /* arch centres (x, z) */
+    double arch_r;
+    double sill_z;
+    double arch_end_x[2][2]; /* [front/rear][front end / rear end] */
+    path bottom;         /* B: from Q(0) forward end to Q(end), along the bottom */
+    double bottom_pin_s[8];  /* Q(0), FAF, FA top, FAR, RAF, RA top, RAR, Q(end) */
+} body;
+
+static void defaults(mc_sedan_params *p)
+{
+    if (p->length_mm <= 0) p->length_mm = 4700;
+    if (p->width_mm <= 0) p->width_mm = 1800;
+    if (p->height_mm <= 0) p->height_mm = 1420;
+    if (p->wheelbase_mm <= 0) p->wheelbase_mm = 2800 * p->length_mm / 4700;
+    if (p->arch_radius_mm <= 0) p->arch_radius_mm = 345;
+    if (p->shoulder_radius_mm <= 0) p->shoulder_radius_mm = 60;
+    if (p->target_nodes == 0) p->target_nodes = 100000;
+}
+
+/* Q(s) = P(s) - r n(s): the side's upper edge, inset from the profile by the shoulder. */
+static void eval_q(const body *b, double s, double *q)
+{
+    double pt[2], t[2];
+    path_eval(&b->top, s, pt, t);
+    double n[2] = {-t[1], t[0]}; /* outward for a clockwise path */
+    q[0] = pt[0] - b->r * n[0];
+    q[1] = pt[1] - b->r * n[1];
+}
+
+static mc_status build_body(const mc_sedan_params *in, body *b)
+{
+    memset(b, 0, sizeof *b);
+    b->p = *in;
+    defaults(&b->p);
+    const mc_sedan_params *p = &b->p;
+    if (p->target_nodes < 1000 || p->target_nodes > 20000000 || p->length_mm < 500 || p->width_mm < 200 ||
+        p->height_mm < 300)
+        return MC_ERR_RANGE;
+    double sx = p->length_mm / 4700, sz = p->height_mm / 1420;
+    const double v[P_COUNT][2] = {{70 * sx, 240 * sz},    {0, 470 * sz},           {80 * sx, 780 * sz},
+                                  {1550 * sx, 960 * sz},  {2250 * sx, 1420 * sz},  {3150 * sx, 1410 * sz},
+                                  {3950 * sx, 1070 * sz}, {4680 * sx, 1030 * sz},  {4630 * sx, 320 * sz}};
+    double smin = sx < sz ? sx : sz;
+    const double R[P_COUNT] = {0, 140 * smin, 150 * smin, 200 * smin, 350 * smin, 350 * smin, 200 * smin, 120 * smin, 0};
+    b->r = p->shoulder_radius_mm;
+    if (b->r >= 120 * smin || 2 * b->r >= p->width_mm)
+        return MC_ERR_RANGE;
+    if (!fillet_path(v, R, P_COUNT, &b->top, b->feat_s))
+        return MC_ERR_RANGE;
+    /* arches */
+    b->arch_r = p->arch_radius_mm;
+    b->sill_z = 220 * sz;
+    double xf = 950 * sx, xr = xf + p->wheelbase_mm, zc = 300 * sz;
+    double dz = b->sill_z - zc;
+    if (b->arch_r <= fabs(dz) + 10)
+        return MC_ERR_RANGE;
+    double dx = sqrt(b->arch_r * b->arch_r - dz * dz);
+    b->arch_c[0][0] = xf;
+    b->arch_c[0][1] = zc;
+    b->arch_c[1][0] = xr;
+    b->arch_c[1][1] = zc;
+    double q0[2], qe[2];
+    eval_q(b, 0, q0);
+    eval_q(b, b->top.total, qe);
+    if (xf - dx <= q0[0] + 50 || xr + dx >= qe[0] - 50 || xf + dx >= xr - dx - 100)
+        return MC_ERR_RANGE;
+    /* the hood must clear the front arch: Q above the arch top by a panel's height */
+    for (int a = 0; a < 2; a++) {
+        double top_z = zc + b->arch_r, best = 1e30;
+        for (int k = 0; k <= 400; k++) {
+            double s = b->top.total * k / 400.0, q[2];
+            eval_q(b, s, q);
+            if (fabs(q[0] - b->arch_c[a][0]) < 30 && q[1] > 0.5 * p->height_mm && q[1] - top_z < best)
+                best = q[1] - top_z;
+        }
+        if (best < 60)
+            return MC_ERR_RANGE;
+    }
+    /* bottom line B from Q(0) rearward to Q(end) */
+    memset(&b->bottom, 0, sizeof b->bottom);
+    double faf[2] = {xf - dx, b->sill_z}, far_[2] = {xf + dx, b->sill_z};
+    double raf[2] = {xr - dx, b->sill_z}, rar[2] = {xr + dx, b->sill_z};
+    double a0 = atan2(dz, -dx); /* front end angle (left, slightly down) */
+    if (a0 < 0)
+        a0 += 2 * M_PI;
+    double sweep = atan2(dz, dx) - a0; /* negative: clockwise, over the wheel */
+    path *B = &b->bottom;
+    path_line(B, q0, faf);
+    b->bottom_pin_s[0] = 0;
+    b->bottom_pin_s[1] = B->total;
+    path_arc(B, b->arch_c[0], b->arch_r, a0, 0.5 * sweep);
+    b->bottom_pin_s[2] = B->total;
+    path_arc(B, b->arch_c[0], b->arch_r, a0 + 0.5 * sweep, 0.5 * sweep);
+    b->bottom_pin_s[3] = B->total;
+    path_line(B, far_, raf);
+    b->bottom_pin_s[4] = B->total;
+    path_arc(B, b->arch_c[1], b->arch_r, a0, 0.5 * sweep);
+    b->bottom_pin_s[5] = B->total;
+    path_arc(B, b->arch_c[1], b->arch_r, a0 + 0.5 * sweep, 0.5 * sweep);
+    b->bottom_pin_s[6] = B->total;
+    path_line(B, rar, qe);
+    b->bottom_pin_s[7] = B->total;
+    b->arch_end_x[0][0] = faf[0];
+    b->arch_end_x[0][1] = far_[0];
+    b->arch_end_x[1][0] = raf[0];
+    b->arch_end_x[1][1] = rar[0];
+    return MC_OK;
+}
+
+mc_status mc_template_sedan_profile(const mc_sedan_params *params, double step_mm, double *xz, size_t cap,
+                                    size_t *count, double *codes_xz)
+{
+    mc_sedan_params p0;
+    memset(&p0, 0, sizeof p0);
+    body b;
+    mc_status st = build_body(params ? params : &p0, &b);
+    if (st)
+        return st;
+    if (!(step_mm > 0))
+        return MC_ERR_INVALID_ARG;
+    size_t nt = (size_t)ceil(b.top.total / step_mm), nb = (size_t)ceil(b.bottom.total / step_mm);
+    size_t n = nt + 1 + nb + 1;
+    if (count)
+        *count = n;
+    if (xz) {
+        if (cap < n)
+            return MC_ERR_RANGE;
+        size_t k = 0;
+        for (size_t i = 0; i <= nt; i++, k++)
+            path_eval(&b.top, b.top.total * (double)i / (double)nt, xz + 2 * k, NULL);
+        for (size_t i = 0; i <= nb; i++, k++) /* bottom from the rear forward */
+            path_eval(&b.bottom, b.bottom.total * (double)(nb - i) / (double)nb, xz + 2 * k, NULL);
+    }
+    if (codes_xz) {
+        for (int i = 0; i < P_COUNT; i++)
+            path_eval(&b.top, b.feat_s[i], codes_xz + 2 * i, NULL);
+        static const int pin_of_code[6] = {2, 5, 1, 3, 4, 6};
+        for (int i = 0; i < 6; i++)
+            path_eval(&b.bottom, b.bottom_pin_s[pin_of_code[i]], codes_xz + 2 * (P_COUNT + i), NULL);
+    }
+    return MC_OK;
+}
+
+/* ---- meshing ---- */
+
+typedef struct layout {
+    double h;
+    int seg_count[P_COUNT - 1]; /* s segments between profile features */
+    int ns, nt, na, nf;         /* band: s segments, t segments, shoulder arc and flat segments */
+    int ni, nj;                 /* side block */
+    int k_hf, k_tail;
+    int pin_i[8];               /* bottom pins' column indices */
+} layout;
+
+static int iround(double x) { return (int)floor(x + 0.5); }
+
+static void plan(const body *b, double h, layout *L)
+{
+    memset(L, 0, sizeof *L);
+    L->h = h;
+    const double *fs = b->feat_s;
+    /* the side block's two ends (nose face, tail face) need the same count */
+    double lf = fs[P_HOOD_FRONT] - fs[P_FRONT_BOTTOM], lr = fs[P_REAR_BOTTOM] - fs[P_TAIL];
+    /* rows: balance the aspect of the thinnest (over the arches) and tallest columns */
+    double hmin = 1e30, hmax = 0;
+    for (int k = 0; k <= 200; k++) {
+        double s = fs[P_HOOD_FRONT] + (fs[P_TAIL] - fs[P_HOOD_FRONT]) * k / 200.0, q[2];
+        eval_q(b, s, q);
+        double zb = b->sill_z;
+        for (int a = 0; a < 2; a++) {
+            double dx = q[0] - b->arch_c[a][0];
+            if (fabs(dx) < b->arch_r) {
+                double za = b->arch_c[a][1] + sqrt(b->arch_r * b->arch_r - dx * dx);
+                if (za > zb) zb = za;
+            }
+        }
+        double hh = q[1] - zb;
+        if (hh < hmin) hmin = hh;
+        if (hh > hmax) hmax = hh;
+    }
+    double heff = sqrt(hmin * hmax);
+    int nj = iround(heff / h);
+    int nfc = iround(0.5 * (lf + lr) / (1.3 * h));
+    if (nfc > nj) nj = nfc;
+    if (nj < 4) nj = 4;
+    L->nj = nj;
+    L->seg_count[P_FRONT_BOTTOM] = 0; /* front face: split between the two segments below */
+    double l01 = fs[P_NOSE] - fs[P_FRONT_BOTTOM];
+    int c01 = iround(nj * l01 / lf);
+    if (c01 < 1) c01 = 1;
+    if (c01 > nj - 1) c01 = nj - 1;
+    L->seg_count[0] = c01;
+    L->seg_count[1] = nj - c01;
+    for (int i = P_HOOD_FRONT; i < P_TAIL; i++) {
+        int c = iround((fs[i + 1] - fs[i]) / h);
+        L->seg_count[i] = c < 2 ? 2 : c;
+    }
+    L->seg_count[P_TAIL] = nj;
+    L->ns = 0;
+    for (int i = 0; i < P_COUNT - 1; i++)
+        L->ns += L->seg_count[i];
+    L->k_hf = L->seg_count[0] + L->seg_count[1];
+    L->k_tail = L->ns - nj;
+    L->ni = L->k_tail - L->k_hf;
+    double r = b->r, w = b->p.width_mm;
+    L->na = iround(M_PI * r / 2 / h);
+    if (L->na < 2) L->na = 2;
+    L->nf = iround((w - 2 * r) / h);
+    if (L->nf < 2) L->nf = 2;
+    L->nt = 2 * L->na + L->nf;
+}
+
+static size_t node_estimate(const layout *L)
+{
+    size_t band = (size_t)(L->ns + 1) * (size_t)(L->nt + 1);
+    size_t side = (size_t)(L->ni - 1) * (size_t)L->nj; /* rows 0..nj-1, interior columns */
+    return band + 2 * side;
+}
+
+/* arc length of band s-node k */
+static double s_of(const body *b, const layout *L, int k)
+{
+    int seg = 0, base = 0;
+    while (seg < P_COUNT - 2 && k > base + L->seg_count[seg]) {
+        base += L->seg_count[seg];
+        seg++;
+    }
+    double s0 = b->feat_s[seg], s1 = b->feat_s[seg + 1];
+    return s0 + (s1 - s0) * (double)(k - base) / (double)L->seg_count[seg];
+}
+
+static int seg_of(const layout *L, int k) /* segment of the band strip k..k+1 */
+{
+    int seg = 0, base = 0;
+    while (seg < P_COUNT - 2 && k >= base + L->seg_count[seg]) {
+        base += L->seg_count[seg];
+        seg++;
+    }
+    return seg;
+}
+
+/* Winslow smoothing of a structured grid (ni+1) x (nj+1), boundary fixed. */
+static void winslow(double *X, int ni, int nj, int sweeps)
+{
+    int W = ni + 1;
+#define PX(i, j) (X + 2 * ((size_t)(j) * (size_t)W + (size_t)(i)))
+    for (int it = 0; it < sweeps; it++) {
+        for (int j = 1; j < nj; j++)
+            for (int i = 1; i < ni; i++) {
+                double *c = PX(i, j);
+                const double *e = PX(i + 1, j), *w = PX(i - 1, j), *n = PX(i, j + 1), *s = PX(i, j - 1);
+                const double *ne = PX(i + 1, j + 1), *nw = PX(i - 1, j + 1), *se = PX(i + 1, j - 1),
+                             *sw = PX(i - 1, j - 1);
+                double xx = 0.5 * (e[0] - w[0]), xz = 0.5 * (e[1] - w[1]);
+                double ex = 0.5 * (n[0] - s[0]), ez = 0.5 * (n[1] - s[1]);
+                double al = ex * ex + ez * ez, be = xx * ex + xz * ez, ga = xx * xx + xz * xz;
+                double den = 2 * (al + ga);
+                if (den <= 0)
+                    continue;
+                for (int k = 0; k < 2; k++) {
+                    double v = (al * (e[k] + w[k]) + ga * (n[k] + s[k]) - 0.5 * be * (ne[k] - se[k] - nw[k] + sw[k])) / den;
+                    c[k] += 1.2 * (v - c[k]);
+                }
+            }
+    }
+#undef PX
+}
+
+/* Index of a quad corner over 150 deg, or -1. */
+static int obtuse_corner(const double *xyz, const int64_t *q)
+{
+    for (int k = 0; k < 4; k++) {
+        const double *p = xyz + 3 * q[k], *a = xyz + 3 * q[(k + 1) % 4], *c = xyz + 3 * q[(k + 3) % 4];
+        double u[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]}, v[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
+        double cu = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) /
+                    (sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+        if (cu < cos(150.0 * M_PI / 180.0))
+            return k;
+    }
+    return -1;
+}
+
+/* bottom nodes: weight of the orthogonal foot point against even spacing, and of
+ * x-matching the top against arc length for the pins */
+#define MC_SEDAN_ORTHO 0.5
+#define MC_SEDAN_PIN_BLEND 0.5
+
+/* part ids */
+enum {
+    PART_FRONT_BUMPER = 1, PART_HOOD, PART_WINDSHIELD, PART_ROOF, PART_BACKLIGHT, PART_DECK_LID, PART_REAR_BUMPER,
+    PART_FRONT_FENDER, PART_FRONT_DOOR, PART_REAR_DOOR, PART_REAR_QUARTER, PART_GREENHOUSE
+};
+static const char *const part_names[] = {"", "front_bumper", "hood", "windshield", "roof", "backlight", "deck_lid",
+                                         "rear_bumper", "front_fender", "front_door", "rear_door", "rear_quarter",
+                                         "greenhouse"};
+
+mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
+{
+    mc_sedan_params p0;
+    memset(&p0, 0, sizeof p0);
+    body b;
+    mc_status st = build_body(params ? params : &p0, &b);
+    if (st)
+        return st;
+    /* element size from the node target: N ~ 1/h^2, refined twice */
+    double area = 2 * b.p.length_mm * b.p.height_mm * 0.55 + b.top.total * b.p.width_mm;
+    double h = sqrt(area / (double)b.p.target_nodes);
+    layout L;
+    for (int it = 0; it < 4; it++) {
+        plan(&b, h, &L);
+        h *= sqrt((double)node_estimate(&L) / (double)b.p.target_nodes);
+    }
+    plan(&b, h, &L);
+    if (L.ni < 8)
+        return MC_ERR_RANGE;
+    out->frame.unit_m = 0.001;
+    out->frame.up_axis = 2;
+    const double W2 = 0.5 * b.p.width_mm, r = b.r;
+    /* band nodes */
+    size_t nt1 = (size_t)L.nt + 1;
+    for (int k = 0; k <= L.ns; k++) {
+        double s = s_of(&b, &L, k), pt[2], tg[2];
+        path_eval(&b.top, s, pt, tg);
+        double n[2] = {-tg[1], tg[0]};
+        for (int t = 0; t <= L.nt; t++) {
+            double x, y, z;
+            if (t < L.na || t > L.na + L.nf) {
+                int left = t < L.na;
+                double phi = left ? (M_PI / 2) * (double)(L.na - t) / L.na : (M_PI / 2) * (double)(t - L.na - L.nf) / L.na;
+                double sy = left ? -1 : 1;
+                double cx = pt[0] - r * n[0], cz = pt[1] - r * n[1], cy = sy * (W2 - r);
+                x = cx + r * cos(phi) * n[0];
+                z = cz + r * cos(phi) * n[1];
+                y = cy + sy * r * sin(phi);
+            } else {
+                x = pt[0];
+                z = pt[1];
+                y = -(W2 - r) + 2 * (W2 - r) * (double)(t - L.na) / L.nf;
+            }
+            if ((st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, x, y, z, NULL)))
+                return st;
+        }
+    }
+    /* side block in (x, z): boundary from the band, bottom from B with pinned points */
+    int ni = L.ni, nj = L.nj, Wd = ni + 1;
+    double *X = malloc(sizeof *X * 2 * (size_t)Wd * (size_t)(nj + 1));
+    if (!X)
+        return MC_ERR_NOMEM;
+#define PX(i, j) (X + 2 * ((size_t)(j) * (size_t)Wd + (size_t)(i)))
+    for (int i = 0; i <= ni; i++)
+        eval_q(&b, s_of(&b, &L, L.k_hf + i), PX(i, nj));
+    for (int j = 0; j <= nj; j++) {
+        eval_q(&b, s_of(&b, &L, j), PX(0, j));
+        eval_q(&b, s_of(&b, &L, L.ns - j), PX(ni, j));
+    }
+    /* bottom pins: columns between arc-length and x matching of the top */
+    L.pin_i[0] = 0;
+    L.pin_i[7] = ni;
+    for (int q = 1; q < 7; q++) {
+        double pp[2];
+        path_eval(&b.bottom, b.bottom_pin_s[q], pp, NULL);
+        int ix = 0;
+        double best = 1e30;
+        for (int i = 0; i <= ni; i++) {
+            double d = fabs(PX(i, nj)[0] - pp[0]);
+            if (d < best) {
+                best = d;
+                ix = i;
+            }
+        }
+        double ia = ni * b.bottom_pin_s[q] / b.bottom.total;
+        L.pin_i[q] = iround(MC_SEDAN_PIN_BLEND * ix + (1 - MC_SEDAN_PIN_BLEND) * ia);
+    }
+    for (int q = 1; q < 8; q++)
+        if (L.pin_i[q] < L.pin_i[q - 1] + 2)
+            L.pin_i[q] = L.pin_i[q - 1] + 2;
+    if (L.pin_i[6] > ni - 2) {
+        free(X);
+        return MC_ERR_RANGE;
+    }
+    for (int q = 0; q < 7; q++)
+        for (int i = L.pin_i[q]; i <= L.pin_i[q + 1]; i++) {
+            double u = (double)(i - L.pin_i[q]) / (double)(L.pin_i[q + 1] - L.pin_i[q]);
+            double s = b.bottom_pin_s[q] + u * (b.bottom_pin_s[q + 1] - b.bottom_pin_s[q]);
+            path_eval(&b.bottom, s, PX(i, 0), NULL);
+        }
+    /* transfinite interpolation, then Winslow */
+    for (int j = 1; j < nj; j++)
+        for (int i = 1; i < ni; i++) {
+            double xi = (double)i / ni, et = (double)j / nj;
+            for (int k = 0; k < 2; k++)
+                PX(i, j)[k] = (1 - et) * PX(i, 0)[k] + et * PX(i, nj)[k] + (1 - xi) * PX(0, j)[k] + xi * PX(ni, j)[k] -
+                              ((1 - xi) * (1 - et) * PX(0, 0)[k] + xi * (1 - et) * PX(ni, 0)[k] +
+                               (1 - xi) * et * PX(0, nj)[k] + xi * et * PX(ni, nj)[k]);
+        }
+    /* Winslow sweeps; between them the bottom nodes slide along B to the foot of
+     * their column's second node, so columns meet the arches at right angles. Only
+     * the corners (the ends and the four arch ends) stay pinned. */
+    double *sb = malloc(sizeof *sb * (size_t)Wd);
+    if (!sb) {
+        free(X);
+        return MC_ERR_NOMEM;
+    }
+    for (int q = 0; q < 7; q++)
+        for (int i = L.pin_i[q]; i <= L.pin_i[q + 1]; i++)
+            sb[i] = b.bottom_pin_s[q] + (double)(i - L.pin_i[q]) / (double)(L.pin_i[q + 1] - L.pin_i[q]) *
+                                            (b.bottom_pin_s[q + 1] - b.bottom_pin_s[q]);
+    int total_sweeps = 400 + 2 * (ni > nj ? ni : nj);
+    for (int pass = 0; pass < total_sweeps / 10; pass++) {
+        winslow(X, ni, nj, 10);
+        for (int i = 1; i < ni; i++) {
+            if (i == L.pin_i[1] || i == L.pin_i[3] || i == L.pin_i[4] || i == L.pin_i[6])
+                continue;
+            double lo = sb[i - 1], hi = sb[i + 1], best = sb[i], bd = 1e300;
+            const double *t = PX(i, 1);
+            for (int k = 0; k <= 24; k++) {
+                double s = lo + (hi - lo) * (0.02 + 0.96 * k / 24.0), pt[2];
+                path_eval(&b.bottom, s, pt, NULL);
+                double d = (pt[0] - t[0]) * (pt[0] - t[0]) + (pt[1] - t[1]) * (pt[1] - t[1]);
+                if (d < bd) {
+                    bd = d;
+                    best = s;
+                }
+            }
+            sb[i] = 0.5 * sb[i] + 0.5 * (MC_SEDAN_ORTHO * best + (1 - MC_SEDAN_ORTHO) * 0.5 * (sb[i - 1] + sb[i + 1]));
+            path_eval(&b.bottom, sb[i], PX(i, 0), NULL);
+        }
+    }
+    winslow(X, ni, nj, 20);
+    /* the arch tops' feature nodes: the bottom nodes nearest them */
+    for (int q = 2; q <= 5; q += 3) {
+        int bi = L.pin_i[q];
+        double bd = 1e300;
+        for (int i = L.pin_i[q - 1]; i <= L.pin_i[q + 1]; i++)
+            if (fabs(sb[i] - b.bottom_pin_s[q]) < bd) {
+                bd = fabs(sb[i] - b.bottom_pin_s[q]);
+                bi = i;
+            }
+        L.pin_i[q] = bi;
+    }
+    free(sb);
+    /* side nodes: both sides share the band's edge nodes */
+    size_t *sid[2];
+    sid[0] = malloc(sizeof(size_t) * (size_t)Wd * (size_t)(nj + 1));
+    sid[1] = malloc(sizeof(size_t) * (size_t)Wd * (size_t)(nj + 1));
+    if (!sid[0] || !sid[1]) {
+        free(X);
+        free(sid[0]);
+        free(sid[1]);
+        return MC_ERR_NOMEM;
+    }
+    for (int side = 0; side < 2 && !st; side++) {
+        size_t tcol = side == 0 ? 0 : (size_t)L.nt;
+        double y = side == 0 ? -W2 : W2;
+        for (int j = 0; j <= nj && !st; j++)
+            for (int i = 0; i <= ni && !st; i++) {
+                size_t *slot = &sid[side][(size_t)j * Wd + i];
+                if (j == nj)
+                    *slot = (size_t)(L.k_hf + i) * nt1 + tcol;
+                else if (i == 0)
+                    *slot = (size_t)j * nt1 + tcol;
+                else if (i == ni)
+                    *slot = (size_t)(L.ns - j) * nt1 + tcol;
+                else
+                    st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, PX(i, j)[0], y, PX(i, j)[1], slot);
+            }
+    }
+    /* parts */
+    for (int pidx = 1; pidx <= PART_GREENHOUSE && !st; pidx++)
+        st = mc_mesh_add_part(out, pidx, part_names[pidx]);
+    static const int band_part[P_COUNT - 1] = {PART_FRONT_BUMPER, PART_FRONT_BUMPER, PART_HOOD, PART_WINDSHIELD,
+                                               PART_ROOF, PART_BACKLIGHT, PART_DECK_LID, PART_REAR_BUMPER};
+    int64_t eid = 1;
+    for (int k = 0; k < L.ns && !st; k++) {
+        int part = band_part[seg_of(&L, k)];
+        for (int t = 0; t < L.nt && !st; t++) {
+            int64_t q[4] = {(int64_t)((size_t)k * nt1 + t), (int64_t)((size_t)(k + 1) * nt1 + t),
+                            (int64_t)((size_t)(k + 1) * nt1 + t + 1), (int64_t)((size_t)k * nt1 + t + 1)};
+            st = mc_mesh_add_elem(out, eid++, MC_ELEM_QUAD4, part, q);
+        }
+    }
+    /* side parts: split by x at the door lines; greenhouse above the belt line */
+    double qws[2], qdk[2];
+    eval_q(&b, b.feat_s[P_WS_BASE], qws);
+    eval_q(&b, b.feat_s[P_DECK], qdk);
+    double x_fb = b.arch_end_x[0][0] - 40, x_a = qws[0] - 60, x_b = 0.5 * (qws[0] + qdk[0]) + 80,
+           x_c = b.arch_end_x[1][0] + 30, x_rb = b.arch_end_x[1][1] + 40;
+    for (int side = 0; side < 2 && !st; side++)
+        for (int j = 0; j < nj && !st; j++)
+            for (int i = 0; i < ni && !st; i++) {
+                size_t a = sid[side][(size_t)j * Wd + i], bb = sid[side][(size_t)j * Wd + i + 1],
+                       c = sid[side][(size_t)(j + 1) * Wd + i + 1], d = sid[side][(size_t)(j + 1) * Wd + i];
+                double cx = 0.25 * (out->xyz[3 * a] + out->xyz[3 * bb] + out->xyz[3 * c] + out->xyz[3 * d]);
+                double cz = 0.25 * (out->xyz[3 * a + 2] + out->xyz[3 * bb + 2] + out->xyz[3 * c + 2] + out->xyz[3 * d + 2]);
+                double u = (cx - qws[0]) / (qdk[0] - qws[0]);
+                double belt = qws[1] + u * (qdk[1] - qws[1]);
+                int part;
+                if (cx > qws[0] && cx < qdk[0] && cz > belt)
+                    part = PART_GREENHOUSE;
+                else if (cx < x_fb)
+                    part = PART_FRONT_BUMPER;
+                else if (cx < x_a)
+                    part = PART_FRONT_FENDER;
+                else if (cx < x_b)
+                    part = PART_FRONT_DOOR;
+                else if (cx < x_c)
+                    part = PART_REAR_DOOR;
+                else if (cx < x_rb)
+                    part = PART_REAR_QUARTER;
+                else
+                    part = PART_REAR_BUMPER;
+                int64_t q[4];
+                if (side == 0) {
+                    q[0] = (int64_t)a; q[1] = (int64_t)bb; q[2] = (int64_t)c; q[3] = (int64_t)d;
+                } else {
+                    q[0] = (int64_t)a; q[1] = (int64_t)d; q[2] = (int64_t)c; q[3] = (int64_t)bb;
+                }
+                /* a block corner on a smooth stretch of the profile leaves one quad with
+                 * a corner near 180 deg: two triangles through that corner instead */
+                int k = obtuse_corner(out->xyz, q);
+                if (k >= 0) {
+                    int64_t t1[3] = {q[k], q[(k + 1) % 4], q[(k + 2) % 4]};
+                    int64_t t2[3] = {q[k], q[(k + 2) % 4], q[(k + 3) % 4]};
+                    st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t1);
+                    if (!st)
+                        st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t2);
+                } else {
+                    st = mc_mesh_add_elem(out, eid++, MC_ELEM_QUAD4, part, q);
+                }
+            }
+    /* feature codes as node sets */
+    size_t *tmp = malloc(sizeof(size_t) * (nt1 + 4));
+    if (!tmp && !st)
+        st = MC_ERR_NOMEM;
+    int kf[P_COUNT] = {0, L.seg_count[0], L.k_hf, 0, 0, 0, 0, L.k_tail, L.ns};
+    {
+        int base = L.k_hf;
+        for (int i = P_HOOD_FRONT; i < P_TAIL; i++) {
+            kf[i] = base;
+            base += L.seg_count[i];
+        }
+    }
+    for (int f = 0; f < P_COUNT && !st; f++) {
+        size_t n = 0;
+        for (int t = L.na; t <= L.na + L.nf; t++)
+            tmp[n++] = (size_t)kf[f] * nt1 + (size_t)t;
+        st = mc_mesh_add_set(out, f + 1, mc_sedan_codes[f], tmp, n);
+    }
+    static const int pin_of_code[6] = {2, 5, 1, 3, 4, 6};
+    for (int c = 0; c < 6 && !st; c++) {
+        int i = L.pin_i[pin_of_code[c]];
+        tmp[0] = sid[0][i];
+        tmp[1] = sid[1][i];
+        st = mc_mesh_add_set(out, P_COUNT + c + 1, mc_sedan_codes[P_COUNT + c], tmp, 2);
+    }
+    free(tmp);
+    free(X);
+    free(sid[0]);
+    free(sid[1]);
+#undef PX
+    if (st)
+        mc_mesh_free(out);
+    return st;
+}
