@@ -1,1 +1,9 @@
+# app: the morphcam executable and the application library the tests link.
+add_library(mc_app STATIC io.c meshio.c gltf_tinygltf.cpp)
+target_include_directories(mc_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mc_app PUBLIC mc_core PRIVATE TinyGLTF::TinyGLTF)
+target_compile_definitions(mc_app PRIVATE _POSIX_C_SOURCE=200809L)
 
+add_executable(morphcam main.c)
+target_link_libraries(morphcam PRIVATE mc_app)
+target_compile_definitions(morphcam PRIVATE _POSIX_C_SOURCE=200809L)

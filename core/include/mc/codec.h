@@ -38,6 +38,8 @@ typedef struct mc_buf {
     size_t len, cap;
 } mc_buf;
 void mc_buf_free(mc_buf *b);
+/** Appends n bytes (keeps a NUL after them); returns 0 when out of memory. */
+int mc_buf_put(mc_buf *b, const char *s, size_t n);
 
 /** Where one coordinate of one node lies in a deck's text. */
 typedef struct mc_coord_field {

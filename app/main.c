@@ -1,0 +1,405 @@
+/* morphcam: the command line. Commands of this release: template, convert, info, demo.
+ * Exit codes: 0 ok, 1 runtime failure, 2 bad usage or bad input.
+ * Depends on core (the mc headers) and the app's meshio, io, gltf modules. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "io.h"
+#include "mc/codec.h"
+#include "mc/quality.h"
+#include "mc/templates.h"
+#include "meshio.h"
+
+#define MC_VERSION "0.1.0"
+#define EXIT_RUNTIME 1
+#define EXIT_USAGE 2
+
+static int usage_error(const char *cmd, const char *fmt, const char *arg)
+{
+    fprintf(stderr, "morphcam %s: ", cmd);
+    fprintf(stderr, fmt, arg ? arg : "");
+    fprintf(stderr, "\n(see 'morphcam %s --help')\n", cmd);
+    return EXIT_USAGE;
+}
+
+/* Exit code for a status: bad input is 2, the rest 1. */
+static int exit_for(mc_status st)
+{
+    return (st == MC_ERR_FORMAT || st == MC_ERR_UNSUPPORTED || st == MC_ERR_RANGE || st == MC_ERR_INVALID_ARG ||
+            st == MC_ERR_IO)
+               ? EXIT_USAGE
+               : EXIT_RUNTIME;
+}
+
+static int parse_size(const char *s, size_t *out)
+{
+    char *end;
+    errno = 0;
+    unsigned long long v = strtoull(s, &end, 10);
+    if (errno || end == s || *end || v == 0)
+        return 0;
+    *out = (size_t)v;
+    return 1;
+}
+
+static int parse_pos(const char *s, double *out)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || *end || !(v > 0) || v > 1e9)
+        return 0;
+    *out = v;
+    return 1;
+}
+
+static const char *main_help =
+    "morphcam " MC_VERSION " - camera-to-mesh capture station\n"
+    "\n"
+    "usage: morphcam <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  demo                      generate the built-in sedan, its GLB and a summary\n"
+    "  template sedan|leaf -o F  generate a built-in template mesh (any mesh format)\n"
+    "  convert IN OUT            convert between mesh formats (decks keep every line)\n"
+    "  info MESH                 counts, bounding box, parts, node sets, element quality\n"
+    "\n"
+    "mesh formats by extension: .k .key .dyn (LS-DYNA), .bdf .nas .dat .blk .fem (Nastran),\n"
+    ".inp (Abaqus), .obj, .stl, .glb, .gltf\n"
+    "exit codes: 0 ok, 1 runtime failure, 2 bad usage or bad input\n"
+    "'morphcam <command> --help' describes a command.\n";
+
+/* ---- info ---- */
+
+static void print_info(FILE *f, const char *name, const mc_loaded *l, const mc_mesh *m, mc_format fmt)
+{
+    size_t counts[MC_ELEM_TYPE_COUNT] = {0};
+    for (size_t e = 0; e < m->elem_count; e++)
+        counts[m->elem_type[e]]++;
+    fprintf(f, "mesh        %s (%s)\n", name, mc_format_name(fmt));
+    fprintf(f, "nodes       %zu\n", m->node_count);
+    fprintf(f, "elements    %zu", m->elem_count);
+    for (int t = 0; t < MC_ELEM_TYPE_COUNT; t++)
+        if (counts[t])
+            fprintf(f, "  %s %zu", mc_elem_type_name((mc_elem_type)t), counts[t]);
+    fprintf(f, "\n");
+    double mn[3], mx[3];
+    if (mc_mesh_bounds(m, mn, mx) == MC_OK) {
+        double u = mc_mesh_unit_or_default(m, fmt);
+        fprintf(f, "bounds      x %.6g .. %.6g  y %.6g .. %.6g  z %.6g .. %.6g\n", mn[0], mx[0], mn[1], mx[1], mn[2],
+                mx[2]);
+        fprintf(f, "size        %.6g x %.6g x %.6g m (unit %s%g m)\n", (mx[0] - mn[0]) * u, (mx[1] - mn[1]) * u,
+                (mx[2] - mn[2]) * u, m->frame.unit_m > 0 ? "" : "assumed ", u);
+    }
+    if (l && l->warnings)
+        fprintf(f, "warnings    %lu (printed on stderr)\n", l->warnings);
+    mc_quality_summary *q = calloc(m->part_count + 1, sizeof *q);
+    if (!q)
+        return;
+    mc_quality_summarize(m, NULL, q);
+    fprintf(f, "parts       %zu\n", m->part_count);
+    fprintf(f, "  %-8s %-22s %8s %6s %6s %7s %7s %7s %6s %6s %5s\n", "id", "name", "elements", "warn", "error",
+            "aspect", "min ang", "max ang", "warp", "jac", "inv");
+    for (size_t p = 0; p <= m->part_count; p++) {
+        const mc_quality_summary *s = &q[p];
+        char idb[24];
+        const char *nm = p < m->part_count ? m->parts[p].name : "all";
+        if (p < m->part_count)
+            snprintf(idb, sizeof idb, "%lld", (long long)m->parts[p].id);
+        else
+            snprintf(idb, sizeof idb, "-");
+        if (s->count == 0) {
+            fprintf(f, "  %-8s %-22s %8zu\n", idb, nm, s->count);
+            continue;
+        }
+        fprintf(f, "  %-8s %-22s %8zu %6zu %6zu %7.2f %7.1f %7.1f %6.1f %6.2f %5zu\n", idb, nm, s->count, s->warn,
+                s->error, s->max_aspect, s->min_angle_deg, s->max_angle_deg, s->max_warp_deg, s->min_jacobian,
+                s->inverted);
+    }
+    fprintf(f, "quality     limits: aspect 5/10, min angle 30/15, max angle 140/165, skew 45/70, warp 10/30,\n"
+               "            jacobian 0.6/0.2 (warn/error)\n");
+    free(q);
+    fprintf(f, "node sets   %zu\n", m->set_count);
+    for (size_t s = 0; s < m->set_count && s < 40; s++) {
+        const mc_node_set *ns = &m->sets[s];
+        double c[3] = {0, 0, 0};
+        for (size_t k = 0; k < ns->count; k++)
+            for (int d = 0; d < 3; d++)
+                c[d] += m->xyz[3 * ns->nodes[k] + d] / (double)ns->count;
+        fprintf(f, "  %-22s %6zu nodes", ns->name, ns->count);
+        if (ns->count)
+            fprintf(f, "  centroid %.6g %.6g %.6g", c[0], c[1], c[2]);
+        fprintf(f, "\n");
+    }
+    if (m->set_count > 40)
+        fprintf(f, "  ... %zu more\n", m->set_count - 40);
+}
+
+static int cmd_info(int argc, char **argv)
+{
+    if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: morphcam info MESH\n\nPrints node and element counts, the bounding box, parts with element\n"
+               "quality (aspect ratio, corner angles, warpage, Jacobian, inverted elements) and node sets.\n");
+        return 0;
+    }
+    if (argc != 2)
+        return usage_error("info", "expects one mesh file%s", NULL);
+    char msg[600];
+    mc_loaded l;
+    mc_status st = mc_load_mesh(argv[1], &l, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam info: %s\n", msg);
+        return exit_for(st);
+    }
+    print_info(stdout, argv[1], &l, &l.mesh, l.format);
+    mc_loaded_free(&l);
+    return 0;
+}
+
+/* ---- convert ---- */
+
+static int cmd_convert(int argc, char **argv)
+{
+    if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: morphcam convert IN OUT [--unit mm|cm|m|in] [--up x|y|z]\n\n"
+               "Converts a mesh between formats (by extension). A deck converted to its own format\n"
+               "comes out byte for byte. --unit and --up say what IN is in when the file does not\n"
+               "(defaults: decks and STL mm, Z up; OBJ and glTF m, Y up); glTF is written in metres, +Y up.\n");
+        return 0;
+    }
+    const char *in = NULL, *out = NULL;
+    double unit = 0;
+    int up = -1;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--unit") && i + 1 < argc) {
+            const char *u = argv[++i];
+            unit = !strcmp(u, "mm") ? 0.001 : !strcmp(u, "cm") ? 0.01 : !strcmp(u, "m") ? 1 : !strcmp(u, "in") ? 0.0254 : -1;
+            if (unit < 0)
+                return usage_error("convert", "unknown unit '%s' (mm, cm, m, in)", u);
+        } else if (!strcmp(argv[i], "--up") && i + 1 < argc) {
+            const char *u = argv[++i];
+            up = !strcmp(u, "x") ? 0 : !strcmp(u, "y") ? 1 : !strcmp(u, "z") ? 2 : -2;
+            if (up < -1)
+                return usage_error("convert", "unknown up axis '%s' (x, y, z)", u);
+        } else if (argv[i][0] == '-' && argv[i][1]) {
+            return usage_error("convert", "unknown option '%s'", argv[i]);
+        } else if (!in) {
+            in = argv[i];
+        } else if (!out) {
+            out = argv[i];
+        } else {
+            return usage_error("convert", "too many arguments ('%s')", argv[i]);
+        }
+    }
+    if (!in || !out)
+        return usage_error("convert", "expects IN and OUT%s", NULL);
+    if (mc_format_from_path(out) == MC_FORMAT_UNKNOWN)
+        return usage_error("convert", "unknown output format for '%s'", out);
+    char msg[600];
+    mc_loaded l;
+    mc_status st = mc_load_mesh(in, &l, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam convert: %s\n", msg);
+        return exit_for(st);
+    }
+    if (unit > 0)
+        l.mesh.frame.unit_m = unit;
+    else if (l.mesh.frame.unit_m <= 0)
+        l.mesh.frame.unit_m = mc_mesh_unit_or_default(&l.mesh, l.format);
+    if (up >= 0)
+        l.mesh.frame.up_axis = up;
+    char extras[512];
+    snprintf(extras, sizeof extras, "{\"morphcam\":{\"version\":\"%s\",\"command\":\"convert\",\"source\":\"%s\"}}",
+             MC_VERSION, strrchr(in, '/') ? strrchr(in, '/') + 1 : in);
+    for (char *p = extras; *p; p++)
+        if (*p == '\\')
+            *p = '/';
+    st = mc_save_mesh(out, &l.mesh, &l, extras, msg, sizeof msg);
+    mc_loaded_free(&l);
+    if (st) {
+        fprintf(stderr, "morphcam convert: %s\n", msg);
+        return EXIT_RUNTIME;
+    }
+    printf("wrote %s\n", out);
+    return 0;
+}
+
+/* ---- template ---- */
+
+static int cmd_template(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        printf("usage: morphcam template sedan|leaf -o FILE [--nodes N] [--length MM] [--width MM]\n"
+               "                         [--height MM] [--wheelbase MM]\n\n"
+               "Generates a built-in template in millimetres:\n"
+               "  sedan  quad shell body (parts front_bumper, hood, windshield, roof, backlight, deck_lid,\n"
+               "         rear_bumper, front_fender, front_door, rear_door, rear_quarter, greenhouse), wheel\n"
+               "         arches cut out, feature codes as node sets; --nodes 5000 .. 2000000 (default 100000)\n"
+               "  leaf   triangle shell blade in the x-y plane, node sets base and tip (default 20000 nodes)\n"
+               "FILE may be any mesh format (.k .bdf .inp .obj .stl .glb .gltf).\n");
+        return argc < 2 ? EXIT_USAGE : 0;
+    }
+    const char *kind = argv[1], *out = NULL;
+    mc_sedan_params sp;
+    memset(&sp, 0, sizeof sp);
+    mc_leaf_params lp;
+    memset(&lp, 0, sizeof lp);
+    size_t nodes = 0;
+    double length = 0, width = 0, height = 0, wheelbase = 0;
+    for (int i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-o") && v) {
+            out = v;
+            i++;
+        } else if (!strcmp(a, "--nodes") && v) {
+            if (!parse_size(v, &nodes) || nodes < 1000 || nodes > 20000000)
+                return usage_error("template", "--nodes wants a count from 1000 to 20000000, not '%s'", v);
+            i++;
+        } else if ((!strcmp(a, "--length") || !strcmp(a, "--width") || !strcmp(a, "--height") ||
+                    !strcmp(a, "--wheelbase")) && v) {
+            double x;
+            if (!parse_pos(v, &x))
+                return usage_error("template", "a positive length in mm is needed, not '%s'", v);
+            if (!strcmp(a, "--length")) length = x;
+            else if (!strcmp(a, "--width")) width = x;
+            else if (!strcmp(a, "--height")) height = x;
+            else wheelbase = x;
+            i++;
+        } else {
+            return usage_error("template", "unknown or incomplete option '%s'", a);
+        }
+    }
+    if (!out)
+        return usage_error("template", "needs -o FILE%s", NULL);
+    if (mc_format_from_path(out) == MC_FORMAT_UNKNOWN)
+        return usage_error("template", "unknown output format for '%s'", out);
+    mc_mesh m;
+    memset(&m, 0, sizeof m);
+    mc_status st;
+    clock_t t0 = clock();
+    if (!strcmp(kind, "sedan")) {
+        sp.target_nodes = nodes;
+        sp.length_mm = length;
+        sp.width_mm = width;
+        sp.height_mm = height;
+        sp.wheelbase_mm = wheelbase;
+        st = mc_template_sedan(&sp, &m);
+    } else if (!strcmp(kind, "leaf")) {
+        lp.target_nodes = nodes;
+        lp.length_mm = length;
+        lp.width_mm = width;
+        st = mc_template_leaf(&lp, &m);
+    } else {
+        return usage_error("template", "unknown template '%s' (sedan, leaf)", kind);
+    }
+    if (st) {
+        fprintf(stderr, "morphcam template: cannot build the %s: %s (check the dimensions)\n", kind, mc_status_str(st));
+        return exit_for(st);
+    }
+    double tgen = (double)(clock() - t0) / CLOCKS_PER_SEC;
+    char extras[512], msg[600];
+    snprintf(extras, sizeof extras,
+             "{\"morphcam\":{\"version\":\"%s\",\"command\":\"template\",\"template\":\"%s\",\"nodes\":%zu,"
+             "\"units\":\"mm\"}}",
+             MC_VERSION, kind, m.node_count);
+    st = mc_save_mesh(out, &m, NULL, extras, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam template: %s\n", msg);
+        mc_mesh_free(&m);
+        return EXIT_RUNTIME;
+    }
+    printf("wrote %s: %s, %zu nodes, %zu elements, %zu parts, %zu node sets (built in %.2f s)\n", out, kind,
+           m.node_count, m.elem_count, m.part_count, m.set_count, tgen);
+    mc_mesh_free(&m);
+    return 0;
+}
+
+/* ---- demo ---- */
+
+static int cmd_demo(int argc, char **argv)
+{
+    const char *dir = "out/demo";
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            printf("usage: morphcam demo [-o DIR]\n\nRuns the main job on the embedded default: generates the\n"
+                   "built-in sedan as an LS-DYNA deck and a GLB and writes its summary (default DIR out/demo).\n");
+            return 0;
+        }
+        if (!strcmp(argv[i], "-o") && i + 1 < argc)
+            dir = argv[++i];
+        else
+            return usage_error("demo", "unknown option '%s'", argv[i]);
+    }
+    char msg[600];
+    mc_status st = mc_io_mkdirs(dir, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam demo: %s\n", msg);
+        return EXIT_RUNTIME;
+    }
+    mc_mesh m;
+    memset(&m, 0, sizeof m);
+    st = mc_template_sedan(NULL, &m);
+    if (st) {
+        fprintf(stderr, "morphcam demo: cannot build the sedan: %s\n", mc_status_str(st));
+        return EXIT_RUNTIME;
+    }
+    char path_k[4200], path_glb[4200], path_info[4200];
+    snprintf(path_k, sizeof path_k, "%s/sedan.k", dir);
+    snprintf(path_glb, sizeof path_glb, "%s/sedan.glb", dir);
+    snprintf(path_info, sizeof path_info, "%s/info.txt", dir);
+    const char *extras = "{\"morphcam\":{\"version\":\"" MC_VERSION "\",\"command\":\"demo\",\"template\":\"sedan\"}}";
+    if ((st = mc_save_mesh(path_k, &m, NULL, NULL, msg, sizeof msg)) ||
+        (st = mc_save_mesh(path_glb, &m, NULL, extras, msg, sizeof msg))) {
+        fprintf(stderr, "morphcam demo: %s\n", msg);
+        mc_mesh_free(&m);
+        return EXIT_RUNTIME;
+    }
+    char *text = NULL;
+    size_t tl = 0;
+    FILE *mf = open_memstream(&text, &tl);
+    if (mf) {
+        print_info(mf, "sedan (built-in)", NULL, &m, MC_FORMAT_LSDYNA);
+        fclose(mf);
+        st = mc_io_write_atomic(path_info, text, tl, msg, sizeof msg);
+        fputs(text, stdout);
+        free(text);
+        if (st) {
+            fprintf(stderr, "morphcam demo: %s\n", msg);
+            mc_mesh_free(&m);
+            return EXIT_RUNTIME;
+        }
+    }
+    mc_mesh_free(&m);
+    printf("\nwrote %s (LS-DYNA deck), %s (glTF), %s\n", path_k, path_glb, path_info);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(main_help, stderr);
+        return EXIT_USAGE;
+    }
+    const char *c = argv[1];
+    if (!strcmp(c, "--help") || !strcmp(c, "-h") || !strcmp(c, "help")) {
+        fputs(main_help, stdout);
+        return 0;
+    }
+    if (!strcmp(c, "--version")) {
+        printf("morphcam %s\n", MC_VERSION);
+        return 0;
+    }
+    if (!strcmp(c, "info"))
+        return cmd_info(argc - 1, argv + 1);
+    if (!strcmp(c, "convert"))
+        return cmd_convert(argc - 1, argv + 1);
+    if (!strcmp(c, "template"))
+        return cmd_template(argc - 1, argv + 1);
+    if (!strcmp(c, "demo"))
+        return cmd_demo(argc - 1, argv + 1);
+    fprintf(stderr, "morphcam: unknown command '%s'\n\n%s", c, main_help);
+    return EXIT_USAGE;
+}
