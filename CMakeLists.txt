@@ -25,11 +25,14 @@ if(MC_SANITIZE)
 endif()
 
 find_package(OpenMP COMPONENTS C)
-find_package(PkgConfig REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(STB IMPORTED_TARGET stb)
+endif()
+find_program(MC_NODE node)
 
-message(STATUS "morphcam: OpenMP ${OpenMP_C_FOUND}, tinygltf ${TinyGLTF_VERSION}, OpenCV ${OpenCV_VERSION}")
+message(STATUS "morphcam: OpenMP ${OpenMP_C_FOUND}, tinygltf found, stb ${STB_FOUND}, node ${MC_NODE}")
 
 add_subdirectory(core)
 add_subdirectory(app)

@@ -139,6 +139,149 @@ mc_core/fast:
 	$(MAKE) $(MAKESILENT) -f core/CMakeFiles/mc_core.dir/build.make core/CMakeFiles/mc_core.dir/build
 .PHONY : mc_core/fast
 
+#=============================================================================
+# Target rules for targets named mc_app
+
+# Build rule for target.
+mc_app: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 mc_app
+.PHONY : mc_app
+
+# fast build rule for target.
+mc_app/fast:
+	$(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/build
+.PHONY : mc_app/fast
+
+#=============================================================================
+# Target rules for targets named morphcam
+
+# Build rule for target.
+morphcam: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 morphcam
+.PHONY : morphcam
+
+# fast build rule for target.
+morphcam/fast:
+	$(MAKE) $(MAKESILENT) -f app/CMakeFiles/morphcam.dir/build.make app/CMakeFiles/morphcam.dir/build
+.PHONY : morphcam/fast
+
+#=============================================================================
+# Target rules for targets named test_mesh
+
+# Build rule for target.
+test_mesh: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_mesh
+.PHONY : test_mesh
+
+# fast build rule for target.
+test_mesh/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_mesh.dir/build.make tests/CMakeFiles/test_mesh.dir/build
+.PHONY : test_mesh/fast
+
+#=============================================================================
+# Target rules for targets named test_quality
+
+# Build rule for target.
+test_quality: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_quality
+.PHONY : test_quality
+
+# fast build rule for target.
+test_quality/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_quality.dir/build.make tests/CMakeFiles/test_quality.dir/build
+.PHONY : test_quality/fast
+
+#=============================================================================
+# Target rules for targets named test_codecs
+
+# Build rule for target.
+test_codecs: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_codecs
+.PHONY : test_codecs
+
+# fast build rule for target.
+test_codecs/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_codecs.dir/build.make tests/CMakeFiles/test_codecs.dir/build
+.PHONY : test_codecs/fast
+
+#=============================================================================
+# Target rules for targets named test_templates
+
+# Build rule for target.
+test_templates: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_templates
+.PHONY : test_templates
+
+# fast build rule for target.
+test_templates/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_templates.dir/build.make tests/CMakeFiles/test_templates.dir/build
+.PHONY : test_templates/fast
+
+#=============================================================================
+# Target rules for targets named test_gltf
+
+# Build rule for target.
+test_gltf: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_gltf
+.PHONY : test_gltf
+
+# fast build rule for target.
+test_gltf/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_gltf.dir/build.make tests/CMakeFiles/test_gltf.dir/build
+.PHONY : test_gltf/fast
+
+#=============================================================================
+# Target rules for targets named mc_core_asan
+
+# Build rule for target.
+mc_core_asan: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 mc_core_asan
+.PHONY : mc_core_asan
+
+# fast build rule for target.
+mc_core_asan/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/build
+.PHONY : mc_core_asan/fast
+
+#=============================================================================
+# Target rules for targets named test_truncation
+
+# Build rule for target.
+test_truncation: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_truncation
+.PHONY : test_truncation
+
+# fast build rule for target.
+test_truncation/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_truncation.dir/build.make tests/CMakeFiles/test_truncation.dir/build
+.PHONY : test_truncation/fast
+
+#=============================================================================
+# Target rules for targets named test_headers_c
+
+# Build rule for target.
+test_headers_c: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_headers_c
+.PHONY : test_headers_c
+
+# fast build rule for target.
+test_headers_c/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_c.dir/build.make tests/CMakeFiles/test_headers_c.dir/build
+.PHONY : test_headers_c/fast
+
+#=============================================================================
+# Target rules for targets named test_headers_cpp
+
+# Build rule for target.
+test_headers_cpp: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 test_headers_cpp
+.PHONY : test_headers_cpp
+
+# fast build rule for target.
+test_headers_cpp/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_cpp.dir/build.make tests/CMakeFiles/test_headers_cpp.dir/build
+.PHONY : test_headers_cpp/fast
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -148,7 +291,18 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... mc_app"
 	@echo "... mc_core"
+	@echo "... mc_core_asan"
+	@echo "... morphcam"
+	@echo "... test_codecs"
+	@echo "... test_gltf"
+	@echo "... test_headers_c"
+	@echo "... test_headers_cpp"
+	@echo "... test_mesh"
+	@echo "... test_quality"
+	@echo "... test_templates"
+	@echo "... test_truncation"
 .PHONY : help
 
 

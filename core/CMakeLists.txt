@@ -1,18 +1,20 @@
 # core: pure C11 + libm. One library; one folder per step of the method.
-add_library(mc_core STATIC
-  mesh/status.c
-  mesh/mesh.c
-  mesh/text.c
-  mesh/deck.c
-  mesh/lsdyna.c
-  mesh/nastran.c
-  mesh/abaqus.c
-  mesh/obj.c
-  mesh/stl.c
-  mesh/quality.c
-  mesh/sedan.c
-  mesh/leaf.c
+set(MC_CORE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/status.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/mesh.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/text.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/deck.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/lsdyna.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/nastran.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/abaqus.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/obj.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/stl.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/quality.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/sedan.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/leaf.c
 )
+set(MC_CORE_SOURCES ${MC_CORE_SOURCES} PARENT_SCOPE)
+add_library(mc_core STATIC ${MC_CORE_SOURCES})
 target_include_directories(mc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mc_core PUBLIC m)
 if(OpenMP_C_FOUND)

@@ -126,6 +126,130 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+app/CMakeFiles/mc_app.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 app/CMakeFiles/mc_app.dir/rule
+.PHONY : app/CMakeFiles/mc_app.dir/rule
+
+# Convenience name for target.
+mc_app: app/CMakeFiles/mc_app.dir/rule
+.PHONY : mc_app
+
+# fast build rule for target.
+mc_app/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/build
+.PHONY : mc_app/fast
+
+# Convenience name for target.
+app/CMakeFiles/morphcam.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 app/CMakeFiles/morphcam.dir/rule
+.PHONY : app/CMakeFiles/morphcam.dir/rule
+
+# Convenience name for target.
+morphcam: app/CMakeFiles/morphcam.dir/rule
+.PHONY : morphcam
+
+# fast build rule for target.
+morphcam/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/morphcam.dir/build.make app/CMakeFiles/morphcam.dir/build
+.PHONY : morphcam/fast
+
+gltf_tinygltf.o: gltf_tinygltf.cpp.o
+.PHONY : gltf_tinygltf.o
+
+# target to build an object file
+gltf_tinygltf.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/gltf_tinygltf.cpp.o
+.PHONY : gltf_tinygltf.cpp.o
+
+gltf_tinygltf.i: gltf_tinygltf.cpp.i
+.PHONY : gltf_tinygltf.i
+
+# target to preprocess a source file
+gltf_tinygltf.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/gltf_tinygltf.cpp.i
+.PHONY : gltf_tinygltf.cpp.i
+
+gltf_tinygltf.s: gltf_tinygltf.cpp.s
+.PHONY : gltf_tinygltf.s
+
+# target to generate assembly for a file
+gltf_tinygltf.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/gltf_tinygltf.cpp.s
+.PHONY : gltf_tinygltf.cpp.s
+
+io.o: io.c.o
+.PHONY : io.o
+
+# target to build an object file
+io.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/io.c.o
+.PHONY : io.c.o
+
+io.i: io.c.i
+.PHONY : io.i
+
+# target to preprocess a source file
+io.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/io.c.i
+.PHONY : io.c.i
+
+io.s: io.c.s
+.PHONY : io.s
+
+# target to generate assembly for a file
+io.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/io.c.s
+.PHONY : io.c.s
+
+main.o: main.c.o
+.PHONY : main.o
+
+# target to build an object file
+main.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/morphcam.dir/build.make app/CMakeFiles/morphcam.dir/main.c.o
+.PHONY : main.c.o
+
+main.i: main.c.i
+.PHONY : main.i
+
+# target to preprocess a source file
+main.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/morphcam.dir/build.make app/CMakeFiles/morphcam.dir/main.c.i
+.PHONY : main.c.i
+
+main.s: main.c.s
+.PHONY : main.s
+
+# target to generate assembly for a file
+main.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/morphcam.dir/build.make app/CMakeFiles/morphcam.dir/main.c.s
+.PHONY : main.c.s
+
+meshio.o: meshio.c.o
+.PHONY : meshio.o
+
+# target to build an object file
+meshio.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/meshio.c.o
+.PHONY : meshio.c.o
+
+meshio.i: meshio.c.i
+.PHONY : meshio.i
+
+# target to preprocess a source file
+meshio.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/meshio.c.i
+.PHONY : meshio.c.i
+
+meshio.s: meshio.c.s
+.PHONY : meshio.s
+
+# target to generate assembly for a file
+meshio.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f app/CMakeFiles/mc_app.dir/build.make app/CMakeFiles/mc_app.dir/meshio.c.s
+.PHONY : meshio.c.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +259,20 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... mc_app"
+	@echo "... morphcam"
+	@echo "... gltf_tinygltf.o"
+	@echo "... gltf_tinygltf.i"
+	@echo "... gltf_tinygltf.s"
+	@echo "... io.o"
+	@echo "... io.i"
+	@echo "... io.s"
+	@echo "... main.o"
+	@echo "... main.i"
+	@echo "... main.s"
+	@echo "... meshio.o"
+	@echo "... meshio.i"
+	@echo "... meshio.s"
 .PHONY : help
 
 

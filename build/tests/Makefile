@@ -126,6 +126,612 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+tests/CMakeFiles/test_mesh.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_mesh.dir/rule
+.PHONY : tests/CMakeFiles/test_mesh.dir/rule
+
+# Convenience name for target.
+test_mesh: tests/CMakeFiles/test_mesh.dir/rule
+.PHONY : test_mesh
+
+# fast build rule for target.
+test_mesh/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_mesh.dir/build.make tests/CMakeFiles/test_mesh.dir/build
+.PHONY : test_mesh/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_quality.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_quality.dir/rule
+.PHONY : tests/CMakeFiles/test_quality.dir/rule
+
+# Convenience name for target.
+test_quality: tests/CMakeFiles/test_quality.dir/rule
+.PHONY : test_quality
+
+# fast build rule for target.
+test_quality/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_quality.dir/build.make tests/CMakeFiles/test_quality.dir/build
+.PHONY : test_quality/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_codecs.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_codecs.dir/rule
+.PHONY : tests/CMakeFiles/test_codecs.dir/rule
+
+# Convenience name for target.
+test_codecs: tests/CMakeFiles/test_codecs.dir/rule
+.PHONY : test_codecs
+
+# fast build rule for target.
+test_codecs/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_codecs.dir/build.make tests/CMakeFiles/test_codecs.dir/build
+.PHONY : test_codecs/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_templates.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_templates.dir/rule
+.PHONY : tests/CMakeFiles/test_templates.dir/rule
+
+# Convenience name for target.
+test_templates: tests/CMakeFiles/test_templates.dir/rule
+.PHONY : test_templates
+
+# fast build rule for target.
+test_templates/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_templates.dir/build.make tests/CMakeFiles/test_templates.dir/build
+.PHONY : test_templates/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_gltf.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_gltf.dir/rule
+.PHONY : tests/CMakeFiles/test_gltf.dir/rule
+
+# Convenience name for target.
+test_gltf: tests/CMakeFiles/test_gltf.dir/rule
+.PHONY : test_gltf
+
+# fast build rule for target.
+test_gltf/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_gltf.dir/build.make tests/CMakeFiles/test_gltf.dir/build
+.PHONY : test_gltf/fast
+
+# Convenience name for target.
+tests/CMakeFiles/mc_core_asan.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/mc_core_asan.dir/rule
+.PHONY : tests/CMakeFiles/mc_core_asan.dir/rule
+
+# Convenience name for target.
+mc_core_asan: tests/CMakeFiles/mc_core_asan.dir/rule
+.PHONY : mc_core_asan
+
+# fast build rule for target.
+mc_core_asan/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/build
+.PHONY : mc_core_asan/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_truncation.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_truncation.dir/rule
+.PHONY : tests/CMakeFiles/test_truncation.dir/rule
+
+# Convenience name for target.
+test_truncation: tests/CMakeFiles/test_truncation.dir/rule
+.PHONY : test_truncation
+
+# fast build rule for target.
+test_truncation/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_truncation.dir/build.make tests/CMakeFiles/test_truncation.dir/build
+.PHONY : test_truncation/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_headers_c.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_headers_c.dir/rule
+.PHONY : tests/CMakeFiles/test_headers_c.dir/rule
+
+# Convenience name for target.
+test_headers_c: tests/CMakeFiles/test_headers_c.dir/rule
+.PHONY : test_headers_c
+
+# fast build rule for target.
+test_headers_c/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_c.dir/build.make tests/CMakeFiles/test_headers_c.dir/build
+.PHONY : test_headers_c/fast
+
+# Convenience name for target.
+tests/CMakeFiles/test_headers_cpp.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/test_headers_cpp.dir/rule
+.PHONY : tests/CMakeFiles/test_headers_cpp.dir/rule
+
+# Convenience name for target.
+test_headers_cpp: tests/CMakeFiles/test_headers_cpp.dir/rule
+.PHONY : test_headers_cpp
+
+# fast build rule for target.
+test_headers_cpp/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_cpp.dir/build.make tests/CMakeFiles/test_headers_cpp.dir/build
+.PHONY : test_headers_cpp/fast
+
+__/core/mesh/abaqus.o: __/core/mesh/abaqus.c.o
+.PHONY : __/core/mesh/abaqus.o
+
+# target to build an object file
+__/core/mesh/abaqus.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/abaqus.c.o
+.PHONY : __/core/mesh/abaqus.c.o
+
+__/core/mesh/abaqus.i: __/core/mesh/abaqus.c.i
+.PHONY : __/core/mesh/abaqus.i
+
+# target to preprocess a source file
+__/core/mesh/abaqus.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/abaqus.c.i
+.PHONY : __/core/mesh/abaqus.c.i
+
+__/core/mesh/abaqus.s: __/core/mesh/abaqus.c.s
+.PHONY : __/core/mesh/abaqus.s
+
+# target to generate assembly for a file
+__/core/mesh/abaqus.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/abaqus.c.s
+.PHONY : __/core/mesh/abaqus.c.s
+
+__/core/mesh/deck.o: __/core/mesh/deck.c.o
+.PHONY : __/core/mesh/deck.o
+
+# target to build an object file
+__/core/mesh/deck.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/deck.c.o
+.PHONY : __/core/mesh/deck.c.o
+
+__/core/mesh/deck.i: __/core/mesh/deck.c.i
+.PHONY : __/core/mesh/deck.i
+
+# target to preprocess a source file
+__/core/mesh/deck.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/deck.c.i
+.PHONY : __/core/mesh/deck.c.i
+
+__/core/mesh/deck.s: __/core/mesh/deck.c.s
+.PHONY : __/core/mesh/deck.s
+
+# target to generate assembly for a file
+__/core/mesh/deck.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/deck.c.s
+.PHONY : __/core/mesh/deck.c.s
+
+__/core/mesh/leaf.o: __/core/mesh/leaf.c.o
+.PHONY : __/core/mesh/leaf.o
+
+# target to build an object file
+__/core/mesh/leaf.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/leaf.c.o
+.PHONY : __/core/mesh/leaf.c.o
+
+__/core/mesh/leaf.i: __/core/mesh/leaf.c.i
+.PHONY : __/core/mesh/leaf.i
+
+# target to preprocess a source file
+__/core/mesh/leaf.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/leaf.c.i
+.PHONY : __/core/mesh/leaf.c.i
+
+__/core/mesh/leaf.s: __/core/mesh/leaf.c.s
+.PHONY : __/core/mesh/leaf.s
+
+# target to generate assembly for a file
+__/core/mesh/leaf.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/leaf.c.s
+.PHONY : __/core/mesh/leaf.c.s
+
+__/core/mesh/lsdyna.o: __/core/mesh/lsdyna.c.o
+.PHONY : __/core/mesh/lsdyna.o
+
+# target to build an object file
+__/core/mesh/lsdyna.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/lsdyna.c.o
+.PHONY : __/core/mesh/lsdyna.c.o
+
+__/core/mesh/lsdyna.i: __/core/mesh/lsdyna.c.i
+.PHONY : __/core/mesh/lsdyna.i
+
+# target to preprocess a source file
+__/core/mesh/lsdyna.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/lsdyna.c.i
+.PHONY : __/core/mesh/lsdyna.c.i
+
+__/core/mesh/lsdyna.s: __/core/mesh/lsdyna.c.s
+.PHONY : __/core/mesh/lsdyna.s
+
+# target to generate assembly for a file
+__/core/mesh/lsdyna.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/lsdyna.c.s
+.PHONY : __/core/mesh/lsdyna.c.s
+
+__/core/mesh/mesh.o: __/core/mesh/mesh.c.o
+.PHONY : __/core/mesh/mesh.o
+
+# target to build an object file
+__/core/mesh/mesh.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/mesh.c.o
+.PHONY : __/core/mesh/mesh.c.o
+
+__/core/mesh/mesh.i: __/core/mesh/mesh.c.i
+.PHONY : __/core/mesh/mesh.i
+
+# target to preprocess a source file
+__/core/mesh/mesh.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/mesh.c.i
+.PHONY : __/core/mesh/mesh.c.i
+
+__/core/mesh/mesh.s: __/core/mesh/mesh.c.s
+.PHONY : __/core/mesh/mesh.s
+
+# target to generate assembly for a file
+__/core/mesh/mesh.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/mesh.c.s
+.PHONY : __/core/mesh/mesh.c.s
+
+__/core/mesh/nastran.o: __/core/mesh/nastran.c.o
+.PHONY : __/core/mesh/nastran.o
+
+# target to build an object file
+__/core/mesh/nastran.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/nastran.c.o
+.PHONY : __/core/mesh/nastran.c.o
+
+__/core/mesh/nastran.i: __/core/mesh/nastran.c.i
+.PHONY : __/core/mesh/nastran.i
+
+# target to preprocess a source file
+__/core/mesh/nastran.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/nastran.c.i
+.PHONY : __/core/mesh/nastran.c.i
+
+__/core/mesh/nastran.s: __/core/mesh/nastran.c.s
+.PHONY : __/core/mesh/nastran.s
+
+# target to generate assembly for a file
+__/core/mesh/nastran.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/nastran.c.s
+.PHONY : __/core/mesh/nastran.c.s
+
+__/core/mesh/obj.o: __/core/mesh/obj.c.o
+.PHONY : __/core/mesh/obj.o
+
+# target to build an object file
+__/core/mesh/obj.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/obj.c.o
+.PHONY : __/core/mesh/obj.c.o
+
+__/core/mesh/obj.i: __/core/mesh/obj.c.i
+.PHONY : __/core/mesh/obj.i
+
+# target to preprocess a source file
+__/core/mesh/obj.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/obj.c.i
+.PHONY : __/core/mesh/obj.c.i
+
+__/core/mesh/obj.s: __/core/mesh/obj.c.s
+.PHONY : __/core/mesh/obj.s
+
+# target to generate assembly for a file
+__/core/mesh/obj.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/obj.c.s
+.PHONY : __/core/mesh/obj.c.s
+
+__/core/mesh/quality.o: __/core/mesh/quality.c.o
+.PHONY : __/core/mesh/quality.o
+
+# target to build an object file
+__/core/mesh/quality.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/quality.c.o
+.PHONY : __/core/mesh/quality.c.o
+
+__/core/mesh/quality.i: __/core/mesh/quality.c.i
+.PHONY : __/core/mesh/quality.i
+
+# target to preprocess a source file
+__/core/mesh/quality.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/quality.c.i
+.PHONY : __/core/mesh/quality.c.i
+
+__/core/mesh/quality.s: __/core/mesh/quality.c.s
+.PHONY : __/core/mesh/quality.s
+
+# target to generate assembly for a file
+__/core/mesh/quality.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/quality.c.s
+.PHONY : __/core/mesh/quality.c.s
+
+__/core/mesh/sedan.o: __/core/mesh/sedan.c.o
+.PHONY : __/core/mesh/sedan.o
+
+# target to build an object file
+__/core/mesh/sedan.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/sedan.c.o
+.PHONY : __/core/mesh/sedan.c.o
+
+__/core/mesh/sedan.i: __/core/mesh/sedan.c.i
+.PHONY : __/core/mesh/sedan.i
+
+# target to preprocess a source file
+__/core/mesh/sedan.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/sedan.c.i
+.PHONY : __/core/mesh/sedan.c.i
+
+__/core/mesh/sedan.s: __/core/mesh/sedan.c.s
+.PHONY : __/core/mesh/sedan.s
+
+# target to generate assembly for a file
+__/core/mesh/sedan.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/sedan.c.s
+.PHONY : __/core/mesh/sedan.c.s
+
+__/core/mesh/status.o: __/core/mesh/status.c.o
+.PHONY : __/core/mesh/status.o
+
+# target to build an object file
+__/core/mesh/status.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/status.c.o
+.PHONY : __/core/mesh/status.c.o
+
+__/core/mesh/status.i: __/core/mesh/status.c.i
+.PHONY : __/core/mesh/status.i
+
+# target to preprocess a source file
+__/core/mesh/status.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/status.c.i
+.PHONY : __/core/mesh/status.c.i
+
+__/core/mesh/status.s: __/core/mesh/status.c.s
+.PHONY : __/core/mesh/status.s
+
+# target to generate assembly for a file
+__/core/mesh/status.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/status.c.s
+.PHONY : __/core/mesh/status.c.s
+
+__/core/mesh/stl.o: __/core/mesh/stl.c.o
+.PHONY : __/core/mesh/stl.o
+
+# target to build an object file
+__/core/mesh/stl.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/stl.c.o
+.PHONY : __/core/mesh/stl.c.o
+
+__/core/mesh/stl.i: __/core/mesh/stl.c.i
+.PHONY : __/core/mesh/stl.i
+
+# target to preprocess a source file
+__/core/mesh/stl.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/stl.c.i
+.PHONY : __/core/mesh/stl.c.i
+
+__/core/mesh/stl.s: __/core/mesh/stl.c.s
+.PHONY : __/core/mesh/stl.s
+
+# target to generate assembly for a file
+__/core/mesh/stl.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/stl.c.s
+.PHONY : __/core/mesh/stl.c.s
+
+__/core/mesh/text.o: __/core/mesh/text.c.o
+.PHONY : __/core/mesh/text.o
+
+# target to build an object file
+__/core/mesh/text.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/text.c.o
+.PHONY : __/core/mesh/text.c.o
+
+__/core/mesh/text.i: __/core/mesh/text.c.i
+.PHONY : __/core/mesh/text.i
+
+# target to preprocess a source file
+__/core/mesh/text.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/text.c.i
+.PHONY : __/core/mesh/text.c.i
+
+__/core/mesh/text.s: __/core/mesh/text.c.s
+.PHONY : __/core/mesh/text.s
+
+# target to generate assembly for a file
+__/core/mesh/text.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/mc_core_asan.dir/build.make tests/CMakeFiles/mc_core_asan.dir/__/core/mesh/text.c.s
+.PHONY : __/core/mesh/text.c.s
+
+app/test_gltf.o: app/test_gltf.c.o
+.PHONY : app/test_gltf.o
+
+# target to build an object file
+app/test_gltf.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_gltf.dir/build.make tests/CMakeFiles/test_gltf.dir/app/test_gltf.c.o
+.PHONY : app/test_gltf.c.o
+
+app/test_gltf.i: app/test_gltf.c.i
+.PHONY : app/test_gltf.i
+
+# target to preprocess a source file
+app/test_gltf.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_gltf.dir/build.make tests/CMakeFiles/test_gltf.dir/app/test_gltf.c.i
+.PHONY : app/test_gltf.c.i
+
+app/test_gltf.s: app/test_gltf.c.s
+.PHONY : app/test_gltf.s
+
+# target to generate assembly for a file
+app/test_gltf.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_gltf.dir/build.make tests/CMakeFiles/test_gltf.dir/app/test_gltf.c.s
+.PHONY : app/test_gltf.c.s
+
+core/mesh/test_codecs.o: core/mesh/test_codecs.c.o
+.PHONY : core/mesh/test_codecs.o
+
+# target to build an object file
+core/mesh/test_codecs.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_codecs.dir/build.make tests/CMakeFiles/test_codecs.dir/core/mesh/test_codecs.c.o
+.PHONY : core/mesh/test_codecs.c.o
+
+core/mesh/test_codecs.i: core/mesh/test_codecs.c.i
+.PHONY : core/mesh/test_codecs.i
+
+# target to preprocess a source file
+core/mesh/test_codecs.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_codecs.dir/build.make tests/CMakeFiles/test_codecs.dir/core/mesh/test_codecs.c.i
+.PHONY : core/mesh/test_codecs.c.i
+
+core/mesh/test_codecs.s: core/mesh/test_codecs.c.s
+.PHONY : core/mesh/test_codecs.s
+
+# target to generate assembly for a file
+core/mesh/test_codecs.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_codecs.dir/build.make tests/CMakeFiles/test_codecs.dir/core/mesh/test_codecs.c.s
+.PHONY : core/mesh/test_codecs.c.s
+
+core/mesh/test_mesh.o: core/mesh/test_mesh.c.o
+.PHONY : core/mesh/test_mesh.o
+
+# target to build an object file
+core/mesh/test_mesh.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_mesh.dir/build.make tests/CMakeFiles/test_mesh.dir/core/mesh/test_mesh.c.o
+.PHONY : core/mesh/test_mesh.c.o
+
+core/mesh/test_mesh.i: core/mesh/test_mesh.c.i
+.PHONY : core/mesh/test_mesh.i
+
+# target to preprocess a source file
+core/mesh/test_mesh.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_mesh.dir/build.make tests/CMakeFiles/test_mesh.dir/core/mesh/test_mesh.c.i
+.PHONY : core/mesh/test_mesh.c.i
+
+core/mesh/test_mesh.s: core/mesh/test_mesh.c.s
+.PHONY : core/mesh/test_mesh.s
+
+# target to generate assembly for a file
+core/mesh/test_mesh.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_mesh.dir/build.make tests/CMakeFiles/test_mesh.dir/core/mesh/test_mesh.c.s
+.PHONY : core/mesh/test_mesh.c.s
+
+core/mesh/test_quality.o: core/mesh/test_quality.c.o
+.PHONY : core/mesh/test_quality.o
+
+# target to build an object file
+core/mesh/test_quality.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_quality.dir/build.make tests/CMakeFiles/test_quality.dir/core/mesh/test_quality.c.o
+.PHONY : core/mesh/test_quality.c.o
+
+core/mesh/test_quality.i: core/mesh/test_quality.c.i
+.PHONY : core/mesh/test_quality.i
+
+# target to preprocess a source file
+core/mesh/test_quality.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_quality.dir/build.make tests/CMakeFiles/test_quality.dir/core/mesh/test_quality.c.i
+.PHONY : core/mesh/test_quality.c.i
+
+core/mesh/test_quality.s: core/mesh/test_quality.c.s
+.PHONY : core/mesh/test_quality.s
+
+# target to generate assembly for a file
+core/mesh/test_quality.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_quality.dir/build.make tests/CMakeFiles/test_quality.dir/core/mesh/test_quality.c.s
+.PHONY : core/mesh/test_quality.c.s
+
+core/mesh/test_templates.o: core/mesh/test_templates.c.o
+.PHONY : core/mesh/test_templates.o
+
+# target to build an object file
+core/mesh/test_templates.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_templates.dir/build.make tests/CMakeFiles/test_templates.dir/core/mesh/test_templates.c.o
+.PHONY : core/mesh/test_templates.c.o
+
+core/mesh/test_templates.i: core/mesh/test_templates.c.i
+.PHONY : core/mesh/test_templates.i
+
+# target to preprocess a source file
+core/mesh/test_templates.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_templates.dir/build.make tests/CMakeFiles/test_templates.dir/core/mesh/test_templates.c.i
+.PHONY : core/mesh/test_templates.c.i
+
+core/mesh/test_templates.s: core/mesh/test_templates.c.s
+.PHONY : core/mesh/test_templates.s
+
+# target to generate assembly for a file
+core/mesh/test_templates.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_templates.dir/build.make tests/CMakeFiles/test_templates.dir/core/mesh/test_templates.c.s
+.PHONY : core/mesh/test_templates.c.s
+
+core/mesh/test_truncation.o: core/mesh/test_truncation.c.o
+.PHONY : core/mesh/test_truncation.o
+
+# target to build an object file
+core/mesh/test_truncation.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_truncation.dir/build.make tests/CMakeFiles/test_truncation.dir/core/mesh/test_truncation.c.o
+.PHONY : core/mesh/test_truncation.c.o
+
+core/mesh/test_truncation.i: core/mesh/test_truncation.c.i
+.PHONY : core/mesh/test_truncation.i
+
+# target to preprocess a source file
+core/mesh/test_truncation.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_truncation.dir/build.make tests/CMakeFiles/test_truncation.dir/core/mesh/test_truncation.c.i
+.PHONY : core/mesh/test_truncation.c.i
+
+core/mesh/test_truncation.s: core/mesh/test_truncation.c.s
+.PHONY : core/mesh/test_truncation.s
+
+# target to generate assembly for a file
+core/mesh/test_truncation.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_truncation.dir/build.make tests/CMakeFiles/test_truncation.dir/core/mesh/test_truncation.c.s
+.PHONY : core/mesh/test_truncation.c.s
+
+headers.o: headers.c.o
+.PHONY : headers.o
+
+# target to build an object file
+headers.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_c.dir/build.make tests/CMakeFiles/test_headers_c.dir/headers.c.o
+.PHONY : headers.c.o
+
+headers.i: headers.c.i
+.PHONY : headers.i
+
+# target to preprocess a source file
+headers.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_c.dir/build.make tests/CMakeFiles/test_headers_c.dir/headers.c.i
+.PHONY : headers.c.i
+
+headers.s: headers.c.s
+.PHONY : headers.s
+
+# target to generate assembly for a file
+headers.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_c.dir/build.make tests/CMakeFiles/test_headers_c.dir/headers.c.s
+.PHONY : headers.c.s
+
+headers.o: headers.cpp.o
+.PHONY : headers.o
+
+# target to build an object file
+headers.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_cpp.dir/build.make tests/CMakeFiles/test_headers_cpp.dir/headers.cpp.o
+.PHONY : headers.cpp.o
+
+headers.i: headers.cpp.i
+.PHONY : headers.i
+
+# target to preprocess a source file
+headers.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_cpp.dir/build.make tests/CMakeFiles/test_headers_cpp.dir/headers.cpp.i
+.PHONY : headers.cpp.i
+
+headers.s: headers.cpp.s
+.PHONY : headers.s
+
+# target to generate assembly for a file
+headers.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/test_headers_cpp.dir/build.make tests/CMakeFiles/test_headers_cpp.dir/headers.cpp.s
+.PHONY : headers.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +741,75 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... mc_core_asan"
+	@echo "... test_codecs"
+	@echo "... test_gltf"
+	@echo "... test_headers_c"
+	@echo "... test_headers_cpp"
+	@echo "... test_mesh"
+	@echo "... test_quality"
+	@echo "... test_templates"
+	@echo "... test_truncation"
+	@echo "... __/core/mesh/abaqus.o"
+	@echo "... __/core/mesh/abaqus.i"
+	@echo "... __/core/mesh/abaqus.s"
+	@echo "... __/core/mesh/deck.o"
+	@echo "... __/core/mesh/deck.i"
+	@echo "... __/core/mesh/deck.s"
+	@echo "... __/core/mesh/leaf.o"
+	@echo "... __/core/mesh/leaf.i"
+	@echo "... __/core/mesh/leaf.s"
+	@echo "... __/core/mesh/lsdyna.o"
+	@echo "... __/core/mesh/lsdyna.i"
+	@echo "... __/core/mesh/lsdyna.s"
+	@echo "... __/core/mesh/mesh.o"
+	@echo "... __/core/mesh/mesh.i"
+	@echo "... __/core/mesh/mesh.s"
+	@echo "... __/core/mesh/nastran.o"
+	@echo "... __/core/mesh/nastran.i"
+	@echo "... __/core/mesh/nastran.s"
+	@echo "... __/core/mesh/obj.o"
+	@echo "... __/core/mesh/obj.i"
+	@echo "... __/core/mesh/obj.s"
+	@echo "... __/core/mesh/quality.o"
+	@echo "... __/core/mesh/quality.i"
+	@echo "... __/core/mesh/quality.s"
+	@echo "... __/core/mesh/sedan.o"
+	@echo "... __/core/mesh/sedan.i"
+	@echo "... __/core/mesh/sedan.s"
+	@echo "... __/core/mesh/status.o"
+	@echo "... __/core/mesh/status.i"
+	@echo "... __/core/mesh/status.s"
+	@echo "... __/core/mesh/stl.o"
+	@echo "... __/core/mesh/stl.i"
+	@echo "... __/core/mesh/stl.s"
+	@echo "... __/core/mesh/text.o"
+	@echo "... __/core/mesh/text.i"
+	@echo "... __/core/mesh/text.s"
+	@echo "... app/test_gltf.o"
+	@echo "... app/test_gltf.i"
+	@echo "... app/test_gltf.s"
+	@echo "... core/mesh/test_codecs.o"
+	@echo "... core/mesh/test_codecs.i"
+	@echo "... core/mesh/test_codecs.s"
+	@echo "... core/mesh/test_mesh.o"
+	@echo "... core/mesh/test_mesh.i"
+	@echo "... core/mesh/test_mesh.s"
+	@echo "... core/mesh/test_quality.o"
+	@echo "... core/mesh/test_quality.i"
+	@echo "... core/mesh/test_quality.s"
+	@echo "... core/mesh/test_templates.o"
+	@echo "... core/mesh/test_templates.i"
+	@echo "... core/mesh/test_templates.s"
+	@echo "... core/mesh/test_truncation.o"
+	@echo "... core/mesh/test_truncation.i"
+	@echo "... core/mesh/test_truncation.s"
+	@echo "... headers.o"
+	@echo "... headers.i"
+	@echo "... headers.s"
+	@echo "... headers.o"
+	@echo "... headers.i"
+	@echo "... headers.s"
 .PHONY : help
 
 

@@ -206,6 +206,7 @@ mc_status mc_id_map_build(mc_id_map *map, const int64_t *ids, size_t count, int6
             if (map->keys[h] == ids[i]) {
                 if (out_duplicate)
                     *out_duplicate = ids[i];
+                mc_id_map_free(map);
                 return MC_ERR_FORMAT;
             }
             h = (h + 1) & (cap - 1);

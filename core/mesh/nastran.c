@@ -18,6 +18,7 @@ typedef struct nfield {
 
 typedef struct ncard {
     char name[16];
+    char set_name[MC_NAME_MAX]; /* from a "$ morphcam nset" comment just before the card */
     int large;
     unsigned long line;
     nfield *f;
@@ -340,11 +341,10 @@ static mc_status card_done(nreader *r, ncard *c)
             r->ids[r->id_count++] = (size_t)g;
         }
         char nm[MC_NAME_MAX];
-        if (r->pending_set_name[0])
-            memcpy(nm, r->pending_set_name, sizeof nm);
+        if (c->set_name[0])
+            memcpy(nm, c->set_name, sizeof nm);
         else
             snprintf(nm, sizeof nm, "set1_%lld", (long long)sid);
-        r->pending_set_name[0] = 0;
         return mc_mesh_add_set(r->m, sid, nm, r->ids, r->id_count);
     }
     return MC_OK;
@@ -418,6 +418,8 @@ mc_status mc_nastran_read(const char *text, size_t len, mc_mesh *out, mc_deck *d
                 break;
             c.count = 0;
             c.line = ln.no;
+            memcpy(c.set_name, r.pending_set_name, sizeof c.set_name);
+            r.pending_set_name[0] = 0;
             if (mc_starts_with_ci(fp, fl, "ENDDATA")) {
                 c.name[0] = 0;
                 break;

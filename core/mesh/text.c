@@ -194,7 +194,7 @@ static int format_sig(double v, int p, int nastran, char *out, size_t cap)
     } else if (nastran) {
         strcat(mant, ".");
     }
-    char expf[48];
+    char expf[80];
     if (ex == 0)
         snprintf(expf, sizeof expf, "%s", mant);
     else if (nastran)

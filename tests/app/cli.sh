@@ -1,0 +1,78 @@
+#!/bin/sh
+# The command line on real files: templates at default and 1M-node density, decks
+# converted to themselves byte for byte, every GLB through the Khronos validator, and
+# bad input with its exit code and a message naming the file (and line).
+# usage: cli.sh MORPHCAM TOOLS_DIR SHARED_DATA OUT_DIR
+set -u
+M=$1 TOOLS=$2 DATA=$3 OUT=$4
+rm -rf "$OUT" && mkdir -p "$OUT" && cd "$OUT" || exit 1
+fail=0
+check() { # check WHAT CONDITION...
+  what=$1; shift
+  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
+}
+expect_exit() { # expect_exit CODE NEEDLE CMD...
+  code=$1 needle=$2; shift 2
+  "$@" >out.txt 2>err.txt; rc=$?
+  if [ "$rc" = "$code" ] && grep -qF -- "$needle" err.txt; then echo "ok   exit $code: $*"
+  else echo "FAIL exit $rc (want $code, '$needle'): $*"; cat err.txt; fail=1; fi
+}
+validate() {
+  if [ ! -f "$TOOLS/node_modules/gltf-validator/package.json" ]; then
+    echo "FAIL the glTF validator is not installed ($TOOLS); run make tools"; fail=1; return
+  fi
+  node "$TOOLS/validate_gltf.js" "$@" || fail=1
+}
+
+check "help" "$M" --help
+expect_exit 2 "unknown command" "$M" frobnicate
+expect_exit 2 "needs -o" "$M" template sedan
+expect_exit 2 "--nodes" "$M" template sedan --nodes many -o x.k
+
+# templates
+for f in sedan.k sedan.bdf sedan.inp sedan.obj sedan.stl sedan.glb sedan.gltf; do
+  check "template sedan -o $f" "$M" template sedan -o $f
+done
+check "template leaf" "$M" template leaf -o leaf.glb
+check "template sedan 1M nodes (deck)" "$M" template sedan --nodes 1000000 -o big.k
+check "template sedan 1M nodes (glb)" "$M" template sedan --nodes 1000000 -o big.glb
+"$M" info big.k >big.txt 2>&1
+nodes=$(awk '/^nodes/ {print $2}' big.txt)
+check "1M-node deck reads back with about 1e6 nodes ($nodes)" [ "${nodes:-0}" -gt 900000 ] && [ "${nodes:-0}" -lt 1100000 ]
+check "info sedan.k" "$M" info sedan.k
+"$M" info sedan.k >info.txt 2>&1; check "info names the feature codes" grep -q roof_front info.txt
+for f in sedan.bdf sedan.inp sedan.obj sedan.stl sedan.glb; do
+  check "convert $f to glb" "$M" convert $f conv_$(echo $f | tr . _).glb
+done
+
+# real decks: to themselves byte for byte, and to glTF
+if [ -d "$DATA/meshes" ]; then
+  for d in lsdyna_car6_crash_lsopt.k nastran_plate_pyNastran.bdf nastran_bwb_geom_pyNastran.blk; do
+    ext=${d##*.}
+    check "convert $d to itself" "$M" convert "$DATA/meshes/$d" self.$ext
+    check "$d comes out byte for byte" cmp -s "$DATA/meshes/$d" self.$ext
+    check "convert $d to glb" "$M" convert "$DATA/meshes/$d" real_${d%%.*}.glb
+  done
+  check "convert STL to glb" "$M" convert "$DATA/meshes/ahmed_body_raw.stl" ahmed.glb
+  check "convert OBJ to glb" "$M" convert "$DATA/meshes/lowpoly_sedan_dala00/car.obj" lowpoly.glb
+  check "info on the crash deck" "$M" info "$DATA/meshes/lsdyna_car6_crash_lsopt.k"
+else
+  echo "skip real decks: $DATA/meshes not found"
+fi
+
+validate *.glb sedan.gltf
+
+# bad input: exit 2, file (and line) named, nothing written
+expect_exit 2 "missing.k" "$M" info missing.k
+: >empty.k
+expect_exit 2 "empty.k: the file is empty" "$M" info empty.k
+printf '*KEYWORD\n*NODE\n1,0,0,0\n2,nan,0,0\n' >nan.k
+expect_exit 2 "nan.k:4:" "$M" convert nan.k nan_out.glb
+check "no output left behind for a bad input" [ ! -e nan_out.glb ]
+head -c 3000 /dev/urandom >garbage.bdf
+expect_exit 2 "garbage.bdf" "$M" info garbage.bdf
+printf 'solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n' >cut.stl
+expect_exit 2 "cut.stl" "$M" info cut.stl
+expect_exit 2 "unknown mesh format" "$M" info notes.txt
+expect_exit 2 "unknown output format" "$M" convert sedan.k out.xyz
+exit $fail
