@@ -236,7 +236,7 @@ static int cmd_template(int argc, char **argv)
                "Generates a built-in template in millimetres:\n"
                "  sedan  quad shell body (parts front_bumper, hood, windshield, roof, backlight, deck_lid,\n"
                "         rear_bumper, front_fender, front_door, rear_door, rear_quarter, greenhouse), wheel\n"
-               "         arches cut out, feature codes as node sets; --nodes 5000 .. 2000000 (default 100000)\n"
+               "         arches cut out, feature codes as node sets; --nodes 3000 .. 20000000 (default 100000)\n"
                "  leaf   triangle shell blade in the x-y plane, node sets base and tip (default 20000 nodes)\n"
                "FILE may be any mesh format (.k .bdf .inp .obj .stl .glb .gltf).\n");
         return argc < 2 ? EXIT_USAGE : 0;
@@ -255,8 +255,8 @@ static int cmd_template(int argc, char **argv)
             out = v;
             i++;
         } else if (!strcmp(a, "--nodes") && v) {
-            if (!parse_size(v, &nodes) || nodes < 1000 || nodes > 20000000)
-                return usage_error("template", "--nodes wants a count from 1000 to 20000000, not '%s'", v);
+            if (!parse_size(v, &nodes) || nodes < 3000 || nodes > 20000000)
+                return usage_error("template", "--nodes wants a count from 3000 to 20000000, not '%s'", v);
             i++;
         } else if ((!strcmp(a, "--length") || !strcmp(a, "--width") || !strcmp(a, "--height") ||
                     !strcmp(a, "--wheelbase")) && v) {

@@ -178,7 +178,7 @@ static mc_status build_body(const mc_sedan_params *in, body *b)
     b->p = *in;
     defaults(&b->p);
     const mc_sedan_params *p = &b->p;
-    if (p->target_nodes < 1000 || p->target_nodes > 20000000 || p->length_mm < 500 || p->width_mm < 200 ||
+    if (p->target_nodes < 3000 || p->target_nodes > 20000000 || p->length_mm < 500 || p->width_mm < 200 ||
         p->height_mm < 300)
         return MC_ERR_RANGE;
     double sx = p->length_mm / 4700, sz = p->height_mm / 1420;
@@ -294,7 +294,7 @@ typedef struct layout {
     int ns, nt, na, nf;         /* band: s segments, t segments, shoulder arc and flat segments */
     int ni, nj;                 /* side block */
     int k_hf, k_tail;
-    int pin_i[8];               /* bottom pins' column indices */
+    int arch_top_i[2];          /* bottom node index of each arch top in its block */
 } layout;
 
 static int iround(double x) { return (int)floor(x + 0.5); }
@@ -425,10 +425,10 @@ static int obtuse_corner(const double *xyz, const int64_t *q)
     return -1;
 }
 
-/* bottom nodes: weight of the orthogonal foot point against even spacing, and of
- * x-matching the top against arc length for the pins */
-#define MC_SEDAN_ORTHO 0.5
-#define MC_SEDAN_PIN_BLEND 0.5
+
+#ifndef MC_SEDAN_LEAN
+#define MC_SEDAN_LEAN 0.3
+#endif
 
 /* part ids */
 enum {
@@ -456,7 +456,7 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
         h *= sqrt((double)node_estimate(&L) / (double)b.p.target_nodes);
     }
     plan(&b, h, &L);
-    if (L.ni < 8)
+    if (L.ni < 20)
         return MC_ERR_RANGE;
     out->frame.unit_m = 0.001;
     out->frame.up_axis = 2;
@@ -482,133 +482,222 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
                 z = pt[1];
                 y = -(W2 - r) + 2 * (W2 - r) * (double)(t - L.na) / L.nf;
             }
-            if ((st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, x, y, z, NULL)))
+            if ((st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, x, y, z, NULL))) {
+                mc_mesh_free(out);
                 return st;
+            }
         }
     }
-    /* side block in (x, z): boundary from the band, bottom from B with pinned points */
-    int ni = L.ni, nj = L.nj, Wd = ni + 1;
-    double *X = malloc(sizeof *X * 2 * (size_t)Wd * (size_t)(nj + 1));
-    if (!X)
-        return MC_ERR_NOMEM;
-#define PX(i, j) (X + 2 * ((size_t)(j) * (size_t)Wd + (size_t)(i)))
-    for (int i = 0; i <= ni; i++)
-        eval_q(&b, s_of(&b, &L, L.k_hf + i), PX(i, nj));
-    for (int j = 0; j <= nj; j++) {
-        eval_q(&b, s_of(&b, &L, j), PX(0, j));
-        eval_q(&b, s_of(&b, &L, L.ns - j), PX(ni, j));
+    /* The sides: five structured blocks per side, split by cut curves that leave
+     * each arch end along the bisector of its corner (so every block corner there is
+     * near half of the corner's 104 deg) and rise to the side's upper edge Q. Block
+     * 0 is the front overhang, 1 the front arch, 2 the doors, 3 the rear arch, 4 the
+     * rear overhang; the arches are the bottoms of blocks 1 and 3. */
+    const int nj = L.nj;
+    static const int cut_pin[4] = {1, 3, 4, 6}; /* FAF, FAR, RAF, RAR in bottom_pin_s */
+    double corner[4][2], bis[4][2];
+    int kc[6];
+    kc[0] = L.k_hf;
+    kc[5] = L.k_tail;
+    for (int c = 0; c < 4; c++) {
+        double sp = b.bottom_pin_s[cut_pin[c]], t1[2], t2[2], tmp[2];
+        path_eval(&b.bottom, sp, corner[c], NULL);
+        path_eval(&b.bottom, sp - 1e-6, tmp, t1);
+        path_eval(&b.bottom, sp + 1e-6, tmp, t2);
+        double bx = -t1[0] + t2[0], bz = -t1[1] + t2[1], bl = hypot(bx, bz);
+        bis[c][0] = bx / bl;
+        bis[c][1] = bz / bl;
+        /* the cut reaches Q a fraction of the way to where the bisector ray would */
+        int knear = L.k_hf;
+        double best = 1e300, q[2];
+        for (int k = L.k_hf; k <= L.k_tail; k++) {
+            eval_q(&b, s_of(&b, &L, k), q);
+            if (fabs(q[0] - corner[c][0]) < best) {
+                best = fabs(q[0] - corner[c][0]);
+                knear = k;
+            }
+        }
+        eval_q(&b, s_of(&b, &L, knear), q);
+        double xt = corner[c][0] + MC_SEDAN_LEAN * bis[c][0] / bis[c][1] * (q[1] - corner[c][1]);
+        best = 1e300;
+        kc[c + 1] = knear;
+        for (int k = L.k_hf; k <= L.k_tail; k++) {
+            eval_q(&b, s_of(&b, &L, k), q);
+            if (fabs(q[0] - xt) < best) {
+                best = fabs(q[0] - xt);
+                kc[c + 1] = k;
+            }
+        }
     }
-    /* bottom pins: columns between arc-length and x matching of the top */
-    L.pin_i[0] = 0;
-    L.pin_i[7] = ni;
-    for (int q = 1; q < 7; q++) {
-        double pp[2];
-        path_eval(&b.bottom, b.bottom_pin_s[q], pp, NULL);
-        int ix = 0;
-        double best = 1e30;
+    for (int c = 1; c < 6; c++)
+        if (kc[c] < kc[c - 1] + 3) {
+            mc_mesh_free(out);
+            return MC_ERR_RANGE;
+        }
+    /* cut nodes, uniform in arc length along a cubic from the corner (leaving along
+     * the bisector) to Q (arriving vertically) */
+    double *cut = malloc(sizeof *cut * 2 * 4 * (size_t)(nj + 1));
+    if (!cut) {
+        mc_mesh_free(out);
+        return MC_ERR_NOMEM;
+    }
+#define CUT(c, j) (cut + 2 * ((size_t)(c) * (size_t)(nj + 1) + (size_t)(j)))
+    for (int c = 0; c < 4; c++) {
+        double P0[2] = {corner[c][0], corner[c][1]}, P3[2];
+        eval_q(&b, s_of(&b, &L, kc[c + 1]), P3);
+        double d = 0.45 * hypot(P3[0] - P0[0], P3[1] - P0[1]);
+        double P1[2] = {P0[0] + d * bis[c][0], P0[1] + d * bis[c][1]}, P2[2] = {P3[0], P3[1] - d};
+        enum { NS = 1024 };
+        double len[NS + 1], pts[NS + 1][2];
+        len[0] = 0;
+        for (int k = 0; k <= NS; k++) {
+            double t = (double)k / NS, u = 1 - t;
+            for (int e = 0; e < 2; e++)
+                pts[k][e] = u * u * u * P0[e] + 3 * u * u * t * P1[e] + 3 * u * t * t * P2[e] + t * t * t * P3[e];
+            if (k)
+                len[k] = len[k - 1] + hypot(pts[k][0] - pts[k - 1][0], pts[k][1] - pts[k - 1][1]);
+        }
+        int k = 0;
+        for (int j = 0; j <= nj; j++) {
+            double target = len[NS] * j / nj;
+            while (k < NS - 1 && len[k + 1] < target)
+                k++;
+            double f = len[k + 1] > len[k] ? (target - len[k]) / (len[k + 1] - len[k]) : 0;
+            if (f > 1)
+                f = 1;
+            CUT(c, j)[0] = pts[k][0] + f * (pts[k + 1][0] - pts[k][0]);
+            CUT(c, j)[1] = pts[k][1] + f * (pts[k + 1][1] - pts[k][1]);
+        }
+        memcpy(CUT(c, 0), P0, sizeof P0);
+        memcpy(CUT(c, nj), P3, sizeof P3);
+    }
+    /* block grids in (x, z) */
+    enum { NB = 5 };
+    double *X[NB] = {0};
+    int bni[NB];
+    double bs0[NB], bs1[NB];
+    for (int k = 0; k < NB; k++) {
+        bni[k] = kc[k + 1] - kc[k];
+        bs0[k] = k == 0 ? 0 : b.bottom_pin_s[cut_pin[k - 1]];
+        bs1[k] = k == NB - 1 ? b.bottom.total : b.bottom_pin_s[cut_pin[k]];
+    }
+    double *sb = NULL;
+    for (int k = 0; k < NB && !st; k++) {
+        int ni = bni[k], Wd = ni + 1;
+        X[k] = malloc(sizeof(double) * 2 * (size_t)Wd * (size_t)(nj + 1));
+        free(sb);
+        sb = malloc(sizeof *sb * (size_t)Wd);
+        if (!X[k] || !sb) {
+            st = MC_ERR_NOMEM;
+            break;
+        }
+        double *G = X[k];
+#define PX(i, j) (G + 2 * ((size_t)(j) * (size_t)Wd + (size_t)(i)))
+        for (int i = 0; i <= ni; i++)
+            eval_q(&b, s_of(&b, &L, kc[k] + i), PX(i, nj));
+        for (int j = 0; j < nj; j++) {
+            if (k == 0)
+                eval_q(&b, s_of(&b, &L, j), PX(0, j));
+            else
+                memcpy(PX(0, j), CUT(k - 1, j), 2 * sizeof(double));
+            if (k == NB - 1)
+                eval_q(&b, s_of(&b, &L, L.ns - j), PX(ni, j));
+            else
+                memcpy(PX(ni, j), CUT(k, j), 2 * sizeof(double));
+        }
         for (int i = 0; i <= ni; i++) {
-            double d = fabs(PX(i, nj)[0] - pp[0]);
-            if (d < best) {
-                best = d;
-                ix = i;
+            sb[i] = bs0[k] + (bs1[k] - bs0[k]) * (double)i / ni;
+            if (i > 0 && i < ni)
+                path_eval(&b.bottom, sb[i], PX(i, 0), NULL);
+        }
+        for (int j = 1; j < nj; j++)
+            for (int i = 1; i < ni; i++) {
+                double xi = (double)i / ni, et = (double)j / nj;
+                for (int e = 0; e < 2; e++)
+                    PX(i, j)[e] = (1 - et) * PX(i, 0)[e] + et * PX(i, nj)[e] + (1 - xi) * PX(0, j)[e] +
+                                  xi * PX(ni, j)[e] -
+                                  ((1 - xi) * (1 - et) * PX(0, 0)[e] + xi * (1 - et) * PX(ni, 0)[e] +
+                                   (1 - xi) * et * PX(0, nj)[e] + xi * et * PX(ni, nj)[e]);
             }
-        }
-        double ia = ni * b.bottom_pin_s[q] / b.bottom.total;
-        L.pin_i[q] = iround(MC_SEDAN_PIN_BLEND * ix + (1 - MC_SEDAN_PIN_BLEND) * ia);
-    }
-    for (int q = 1; q < 8; q++)
-        if (L.pin_i[q] < L.pin_i[q - 1] + 2)
-            L.pin_i[q] = L.pin_i[q - 1] + 2;
-    if (L.pin_i[6] > ni - 2) {
-        free(X);
-        return MC_ERR_RANGE;
-    }
-    for (int q = 0; q < 7; q++)
-        for (int i = L.pin_i[q]; i <= L.pin_i[q + 1]; i++) {
-            double u = (double)(i - L.pin_i[q]) / (double)(L.pin_i[q + 1] - L.pin_i[q]);
-            double s = b.bottom_pin_s[q] + u * (b.bottom_pin_s[q + 1] - b.bottom_pin_s[q]);
-            path_eval(&b.bottom, s, PX(i, 0), NULL);
-        }
-    /* transfinite interpolation, then Winslow */
-    for (int j = 1; j < nj; j++)
-        for (int i = 1; i < ni; i++) {
-            double xi = (double)i / ni, et = (double)j / nj;
-            for (int k = 0; k < 2; k++)
-                PX(i, j)[k] = (1 - et) * PX(i, 0)[k] + et * PX(i, nj)[k] + (1 - xi) * PX(0, j)[k] + xi * PX(ni, j)[k] -
-                              ((1 - xi) * (1 - et) * PX(0, 0)[k] + xi * (1 - et) * PX(ni, 0)[k] +
-                               (1 - xi) * et * PX(0, nj)[k] + xi * et * PX(ni, nj)[k]);
-        }
-    /* Winslow sweeps; between them the bottom nodes slide along B to the foot of
-     * their column's second node, so columns meet the arches at right angles. Only
-     * the corners (the ends and the four arch ends) stay pinned. */
-    double *sb = malloc(sizeof *sb * (size_t)Wd);
-    if (!sb) {
-        free(X);
-        return MC_ERR_NOMEM;
-    }
-    for (int q = 0; q < 7; q++)
-        for (int i = L.pin_i[q]; i <= L.pin_i[q + 1]; i++)
-            sb[i] = b.bottom_pin_s[q] + (double)(i - L.pin_i[q]) / (double)(L.pin_i[q + 1] - L.pin_i[q]) *
-                                            (b.bottom_pin_s[q + 1] - b.bottom_pin_s[q]);
-    int total_sweeps = 400 + 2 * (ni > nj ? ni : nj);
-    for (int pass = 0; pass < total_sweeps / 10; pass++) {
-        winslow(X, ni, nj, 10);
-        for (int i = 1; i < ni; i++) {
-            if (i == L.pin_i[1] || i == L.pin_i[3] || i == L.pin_i[4] || i == L.pin_i[6])
-                continue;
-            double lo = sb[i - 1], hi = sb[i + 1], best = sb[i], bd = 1e300;
-            const double *t = PX(i, 1);
-            for (int k = 0; k <= 24; k++) {
-                double s = lo + (hi - lo) * (0.02 + 0.96 * k / 24.0), pt[2];
-                path_eval(&b.bottom, s, pt, NULL);
-                double d = (pt[0] - t[0]) * (pt[0] - t[0]) + (pt[1] - t[1]) * (pt[1] - t[1]);
-                if (d < bd) {
-                    bd = d;
-                    best = s;
+        /* Winslow sweeps; between them the bottom nodes slide along B towards the foot
+         * of their column's second node (columns meet the arches at right angles),
+         * blended with even spacing */
+        int sweeps = 300 + 2 * (ni > nj ? ni : nj);
+        for (int pass = 0; pass < sweeps / 10; pass++) {
+            winslow(G, ni, nj, 10);
+            for (int i = 1; i < ni; i++) {
+                double lo = sb[i - 1], hi = sb[i + 1], best = sb[i], bd = 1e300;
+                const double *t = PX(i, 1);
+                for (int q = 0; q <= 24; q++) {
+                    double s = lo + (hi - lo) * (0.02 + 0.96 * q / 24.0), pt[2];
+                    path_eval(&b.bottom, s, pt, NULL);
+                    double dd = (pt[0] - t[0]) * (pt[0] - t[0]) + (pt[1] - t[1]) * (pt[1] - t[1]);
+                    if (dd < bd) {
+                        bd = dd;
+                        best = s;
+                    }
                 }
+                sb[i] = 0.5 * sb[i] + 0.5 * (0.5 * best + 0.25 * (sb[i - 1] + sb[i + 1]));
+                path_eval(&b.bottom, sb[i], PX(i, 0), NULL);
             }
-            sb[i] = 0.5 * sb[i] + 0.5 * (MC_SEDAN_ORTHO * best + (1 - MC_SEDAN_ORTHO) * 0.5 * (sb[i - 1] + sb[i + 1]));
-            path_eval(&b.bottom, sb[i], PX(i, 0), NULL);
         }
-    }
-    winslow(X, ni, nj, 20);
-    /* the arch tops' feature nodes: the bottom nodes nearest them */
-    for (int q = 2; q <= 5; q += 3) {
-        int bi = L.pin_i[q];
-        double bd = 1e300;
-        for (int i = L.pin_i[q - 1]; i <= L.pin_i[q + 1]; i++)
-            if (fabs(sb[i] - b.bottom_pin_s[q]) < bd) {
-                bd = fabs(sb[i] - b.bottom_pin_s[q]);
-                bi = i;
-            }
-        L.pin_i[q] = bi;
+        winslow(G, ni, nj, 20);
+        /* arch tops: the bottom node nearest each is its feature node */
+        if (k == 1 || k == 3) {
+            double sa = b.bottom_pin_s[k == 1 ? 2 : 5], bd = 1e300;
+            int bi = 1;
+            for (int i = 1; i < ni; i++)
+                if (fabs(sb[i] - sa) < bd) {
+                    bd = fabs(sb[i] - sa);
+                    bi = i;
+                }
+            L.arch_top_i[k == 1 ? 0 : 1] = bi;
+        }
+#undef PX
     }
     free(sb);
-    /* side nodes: both sides share the band's edge nodes */
-    size_t *sid[2];
-    sid[0] = malloc(sizeof(size_t) * (size_t)Wd * (size_t)(nj + 1));
-    sid[1] = malloc(sizeof(size_t) * (size_t)Wd * (size_t)(nj + 1));
-    if (!sid[0] || !sid[1]) {
-        free(X);
-        free(sid[0]);
-        free(sid[1]);
-        return MC_ERR_NOMEM;
-    }
+    /* nodes of both sides; the band's edge nodes are shared */
+    size_t *cut_id[2] = {0}, *bid[2][NB] = {{0}};
     for (int side = 0; side < 2 && !st; side++) {
         size_t tcol = side == 0 ? 0 : (size_t)L.nt;
         double y = side == 0 ? -W2 : W2;
-        for (int j = 0; j <= nj && !st; j++)
-            for (int i = 0; i <= ni && !st; i++) {
-                size_t *slot = &sid[side][(size_t)j * Wd + i];
+        cut_id[side] = malloc(sizeof(size_t) * 4 * (size_t)(nj + 1));
+        if (!cut_id[side]) {
+            st = MC_ERR_NOMEM;
+            break;
+        }
+        for (int c = 0; c < 4 && !st; c++)
+            for (int j = 0; j <= nj && !st; j++) {
+                size_t *slot = &cut_id[side][(size_t)c * (size_t)(nj + 1) + (size_t)j];
                 if (j == nj)
-                    *slot = (size_t)(L.k_hf + i) * nt1 + tcol;
-                else if (i == 0)
-                    *slot = (size_t)j * nt1 + tcol;
-                else if (i == ni)
-                    *slot = (size_t)(L.ns - j) * nt1 + tcol;
+                    *slot = (size_t)kc[c + 1] * nt1 + tcol;
                 else
-                    st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, PX(i, j)[0], y, PX(i, j)[1], slot);
+                    st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, CUT(c, j)[0], y, CUT(c, j)[1], slot);
             }
+        for (int k = 0; k < NB && !st; k++) {
+            int ni = bni[k], Wd = ni + 1;
+            const double *G = X[k];
+            bid[side][k] = malloc(sizeof(size_t) * (size_t)Wd * (size_t)(nj + 1));
+            if (!bid[side][k]) {
+                st = MC_ERR_NOMEM;
+                break;
+            }
+            for (int j = 0; j <= nj && !st; j++)
+                for (int i = 0; i <= ni && !st; i++) {
+                    size_t *slot = &bid[side][k][(size_t)j * (size_t)Wd + (size_t)i];
+                    if (j == nj)
+                        *slot = (size_t)(kc[k] + i) * nt1 + tcol;
+                    else if (i == 0)
+                        *slot = k == 0 ? (size_t)j * nt1 + tcol : cut_id[side][(size_t)(k - 1) * (size_t)(nj + 1) + (size_t)j];
+                    else if (i == ni)
+                        *slot = k == NB - 1 ? (size_t)(L.ns - j) * nt1 + tcol
+                                            : cut_id[side][(size_t)k * (size_t)(nj + 1) + (size_t)j];
+                    else {
+                        const double *pt = G + 2 * ((size_t)j * (size_t)Wd + (size_t)i);
+                        st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, pt[0], y, pt[1], slot);
+                    }
+                }
+        }
     }
     /* parts */
     for (int pidx = 1; pidx <= PART_GREENHOUSE && !st; pidx++)
@@ -631,50 +720,55 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
     double x_fb = b.arch_end_x[0][0] - 40, x_a = qws[0] - 60, x_b = 0.5 * (qws[0] + qdk[0]) + 80,
            x_c = b.arch_end_x[1][0] + 30, x_rb = b.arch_end_x[1][1] + 40;
     for (int side = 0; side < 2 && !st; side++)
-        for (int j = 0; j < nj && !st; j++)
-            for (int i = 0; i < ni && !st; i++) {
-                size_t a = sid[side][(size_t)j * Wd + i], bb = sid[side][(size_t)j * Wd + i + 1],
-                       c = sid[side][(size_t)(j + 1) * Wd + i + 1], d = sid[side][(size_t)(j + 1) * Wd + i];
-                double cx = 0.25 * (out->xyz[3 * a] + out->xyz[3 * bb] + out->xyz[3 * c] + out->xyz[3 * d]);
-                double cz = 0.25 * (out->xyz[3 * a + 2] + out->xyz[3 * bb + 2] + out->xyz[3 * c + 2] + out->xyz[3 * d + 2]);
-                double u = (cx - qws[0]) / (qdk[0] - qws[0]);
-                double belt = qws[1] + u * (qdk[1] - qws[1]);
-                int part;
-                if (cx > qws[0] && cx < qdk[0] && cz > belt)
-                    part = PART_GREENHOUSE;
-                else if (cx < x_fb)
-                    part = PART_FRONT_BUMPER;
-                else if (cx < x_a)
-                    part = PART_FRONT_FENDER;
-                else if (cx < x_b)
-                    part = PART_FRONT_DOOR;
-                else if (cx < x_c)
-                    part = PART_REAR_DOOR;
-                else if (cx < x_rb)
-                    part = PART_REAR_QUARTER;
-                else
-                    part = PART_REAR_BUMPER;
-                int64_t q[4];
-                if (side == 0) {
-                    q[0] = (int64_t)a; q[1] = (int64_t)bb; q[2] = (int64_t)c; q[3] = (int64_t)d;
-                } else {
-                    q[0] = (int64_t)a; q[1] = (int64_t)d; q[2] = (int64_t)c; q[3] = (int64_t)bb;
+        for (int k = 0; k < NB && !st; k++) {
+            int ni = bni[k], Wd = ni + 1;
+            const size_t *id = bid[side][k];
+            for (int j = 0; j < nj && !st; j++)
+                for (int i = 0; i < ni && !st; i++) {
+                    size_t a = id[(size_t)j * Wd + i], bb = id[(size_t)j * Wd + i + 1],
+                           c = id[(size_t)(j + 1) * Wd + i + 1], d = id[(size_t)(j + 1) * Wd + i];
+                    double cx = 0.25 * (out->xyz[3 * a] + out->xyz[3 * bb] + out->xyz[3 * c] + out->xyz[3 * d]);
+                    double cz =
+                        0.25 * (out->xyz[3 * a + 2] + out->xyz[3 * bb + 2] + out->xyz[3 * c + 2] + out->xyz[3 * d + 2]);
+                    double u = (cx - qws[0]) / (qdk[0] - qws[0]);
+                    double belt = qws[1] + u * (qdk[1] - qws[1]);
+                    int part;
+                    if (cx > qws[0] && cx < qdk[0] && cz > belt)
+                        part = PART_GREENHOUSE;
+                    else if (cx < x_fb)
+                        part = PART_FRONT_BUMPER;
+                    else if (cx < x_a)
+                        part = PART_FRONT_FENDER;
+                    else if (cx < x_b)
+                        part = PART_FRONT_DOOR;
+                    else if (cx < x_c)
+                        part = PART_REAR_DOOR;
+                    else if (cx < x_rb)
+                        part = PART_REAR_QUARTER;
+                    else
+                        part = PART_REAR_BUMPER;
+                    int64_t q[4];
+                    if (side == 0) {
+                        q[0] = (int64_t)a; q[1] = (int64_t)bb; q[2] = (int64_t)c; q[3] = (int64_t)d;
+                    } else {
+                        q[0] = (int64_t)a; q[1] = (int64_t)d; q[2] = (int64_t)c; q[3] = (int64_t)bb;
+                    }
+                    /* a block corner on a smooth stretch of the profile leaves one quad with
+                     * a corner near 180 deg: two triangles through that corner instead */
+                    int ko = obtuse_corner(out->xyz, q);
+                    if (ko >= 0) {
+                        int64_t t1[3] = {q[ko], q[(ko + 1) % 4], q[(ko + 2) % 4]};
+                        int64_t t2[3] = {q[ko], q[(ko + 2) % 4], q[(ko + 3) % 4]};
+                        st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t1);
+                        if (!st)
+                            st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t2);
+                    } else {
+                        st = mc_mesh_add_elem(out, eid++, MC_ELEM_QUAD4, part, q);
+                    }
                 }
-                /* a block corner on a smooth stretch of the profile leaves one quad with
-                 * a corner near 180 deg: two triangles through that corner instead */
-                int k = obtuse_corner(out->xyz, q);
-                if (k >= 0) {
-                    int64_t t1[3] = {q[k], q[(k + 1) % 4], q[(k + 2) % 4]};
-                    int64_t t2[3] = {q[k], q[(k + 2) % 4], q[(k + 3) % 4]};
-                    st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t1);
-                    if (!st)
-                        st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t2);
-                } else {
-                    st = mc_mesh_add_elem(out, eid++, MC_ELEM_QUAD4, part, q);
-                }
-            }
+        }
     /* feature codes as node sets */
-    size_t *tmp = malloc(sizeof(size_t) * (nt1 + 4));
+    size_t *tmp = st ? NULL : malloc(sizeof(size_t) * (nt1 + 4));
     if (!tmp && !st)
         st = MC_ERR_NOMEM;
     int kf[P_COUNT] = {0, L.seg_count[0], L.k_hf, 0, 0, 0, 0, L.k_tail, L.ns};
@@ -691,18 +785,28 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
             tmp[n++] = (size_t)kf[f] * nt1 + (size_t)t;
         st = mc_mesh_add_set(out, f + 1, mc_sedan_codes[f], tmp, n);
     }
-    static const int pin_of_code[6] = {2, 5, 1, 3, 4, 6};
+    /* front_arch, rear_arch (tops), then the arch ends (the cuts' first nodes) */
     for (int c = 0; c < 6 && !st; c++) {
-        int i = L.pin_i[pin_of_code[c]];
-        tmp[0] = sid[0][i];
-        tmp[1] = sid[1][i];
+        for (int side = 0; side < 2; side++) {
+            if (c < 2) {
+                int k = c == 0 ? 1 : 3;
+                tmp[side] = bid[side][k][(size_t)L.arch_top_i[c]];
+            } else {
+                tmp[side] = cut_id[side][(size_t)(c - 2) * (size_t)(nj + 1)];
+            }
+        }
         st = mc_mesh_add_set(out, P_COUNT + c + 1, mc_sedan_codes[P_COUNT + c], tmp, 2);
     }
     free(tmp);
-    free(X);
-    free(sid[0]);
-    free(sid[1]);
-#undef PX
+    free(cut);
+    for (int k = 0; k < NB; k++) {
+        free(X[k]);
+        free(bid[0][k]);
+        free(bid[1][k]);
+    }
+    free(cut_id[0]);
+    free(cut_id[1]);
+#undef CUT
     if (st)
         mc_mesh_free(out);
     return st;

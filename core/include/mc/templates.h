@@ -19,7 +19,7 @@ typedef struct mc_sedan_params {
     double wheelbase_mm;      /* [2800] */
     double arch_radius_mm;    /* [345] wheel arch cut-out radius */
     double shoulder_radius_mm; /* [60] edge radius between the sides and the top */
-    size_t target_nodes;      /* [100000] approximate node count, 5000 .. 2000000 */
+    size_t target_nodes;      /* [100000] approximate node count, 3000 .. 20000000 */
 } mc_sedan_params;
 
 /** The side-profile feature codes the sedan carries as node sets (in this order). */

@@ -409,7 +409,7 @@ static void keyword_variants(void **state)
     assert_int_equal(m.sets[0].count, 3);
     m.xyz[3 * 3 + 2] = 0.125; /* node 4's z was blank: the field is appended at column 41 */
     assert_int_equal(mc_deck_patch(&dk, &m, &o), MC_OK);
-    assert_non_null(strstr(o.data, "GRID    4               0.      1.    .125\n"));
+    assert_non_null(strstr(o.data, "GRID    4               0.      1.      .125\n"));
     mc_buf_free(&o);
     mc_deck_free(&dk);
     mc_mesh_free(&m);

@@ -48,25 +48,24 @@ static void sedan_default(void **state)
     /* the codes run nose to tail */
     for (int c = 2; c < 7; c++)
         assert_true(codes[2 * c] < codes[2 * (c + 1)]);
-    /* quality: nothing inverted or collapsed; the panels swept along the profile meet
-     * the CAE floor (aspect <= 5, angles >= 30 deg) */
+    /* quality at default density: nothing inverted or collapsed, and the CAE floor of
+     * the Foundation issue on every element: aspect <= 5, corner angles >= 30 deg */
     mc_quality_summary *q = calloc(m.part_count + 1, sizeof *q);
     assert_int_equal(mc_quality_summarize(&m, NULL, q), MC_OK);
-    assert_int_equal(q[m.part_count].inverted, 0);
-    assert_int_equal(q[m.part_count].collapsed, 0);
-    const char *band[] = {"hood", "windshield", "roof", "backlight", "deck_lid", "front_door", "greenhouse"};
-    for (size_t b = 0; b < sizeof band / sizeof band[0]; b++)
-        for (size_t p = 0; p < m.part_count; p++)
-            if (!strcmp(m.parts[p].name, band[b])) {
-                if (q[p].max_aspect > 5 || q[p].min_angle_deg < 30)
-                    print_error("%s: aspect %.2f min angle %.1f\n", band[b], q[p].max_aspect, q[p].min_angle_deg);
-                assert_true(q[p].max_aspect <= 5);
-                assert_true(q[p].min_angle_deg >= 30);
-            }
+    const mc_quality_summary *all = &q[m.part_count];
+    assert_int_equal(all->inverted, 0);
+    assert_int_equal(all->collapsed, 0);
+    assert_int_equal(all->error, 0);
+    for (size_t p = 0; p < m.part_count; p++)
+        if (q[p].max_aspect > 5 || q[p].min_angle_deg < 30)
+            print_error("%s: aspect %.2f min angle %.1f\n", m.parts[p].name, q[p].max_aspect, q[p].min_angle_deg);
+    assert_true(all->max_aspect <= 5);
+    assert_true(all->min_angle_deg >= 30);
     print_message("sedan: %zu nodes, %zu elements, %zu past a warning limit, %zu past an error limit, worst aspect "
                   "%.2f, smallest angle %.1f deg\n",
                   m.node_count, m.elem_count, q[m.part_count].warn, q[m.part_count].error, q[m.part_count].max_aspect,
                   q[m.part_count].min_angle_deg);
+    (void)all;
     free(q);
     mc_mesh_free(&m);
 }

@@ -66,7 +66,7 @@ static void generated_files(void **state)
     (void)state;
     mc_sedan_params p;
     memset(&p, 0, sizeof p);
-    p.target_nodes = 1000;
+    p.target_nodes = 5000;
     mc_mesh m;
     memset(&m, 0, sizeof m);
     assert_int_equal(mc_template_sedan(&p, &m), MC_OK);
