@@ -166,6 +166,32 @@ morphcam/fast:
 .PHONY : morphcam/fast
 
 #=============================================================================
+# Target rules for targets named bench_mesh
+
+# Build rule for target.
+bench_mesh: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 bench_mesh
+.PHONY : bench_mesh
+
+# fast build rule for target.
+bench_mesh/fast:
+	$(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_mesh.dir/build.make bench/CMakeFiles/bench_mesh.dir/build
+.PHONY : bench_mesh/fast
+
+#=============================================================================
+# Target rules for targets named render_mesh
+
+# Build rule for target.
+render_mesh: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 render_mesh
+.PHONY : render_mesh
+
+# fast build rule for target.
+render_mesh/fast:
+	$(MAKE) $(MAKESILENT) -f bench/CMakeFiles/render_mesh.dir/build.make bench/CMakeFiles/render_mesh.dir/build
+.PHONY : render_mesh/fast
+
+#=============================================================================
 # Target rules for targets named test_mesh
 
 # Build rule for target.
@@ -291,10 +317,12 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... bench_mesh"
 	@echo "... mc_app"
 	@echo "... mc_core"
 	@echo "... mc_core_asan"
 	@echo "... morphcam"
+	@echo "... render_mesh"
 	@echo "... test_codecs"
 	@echo "... test_gltf"
 	@echo "... test_headers_c"

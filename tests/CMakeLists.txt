@@ -2,7 +2,12 @@
 # issues). Tests that need ../shared/data skip (exit 77) when it is absent.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
-get_filename_component(MC_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+if(DEFINED ENV{MC_SHARED_DATA})
+  set(MC_SHARED_DATA "$ENV{MC_SHARED_DATA}")
+else()
+  get_filename_component(MC_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+endif()
+message(STATUS "morphcam tests: shared data ${MC_SHARED_DATA}")
 
 function(mc_test name label)
   add_executable(${name} ${ARGN})

@@ -126,6 +126,82 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+bench/CMakeFiles/bench_mesh.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 bench/CMakeFiles/bench_mesh.dir/rule
+.PHONY : bench/CMakeFiles/bench_mesh.dir/rule
+
+# Convenience name for target.
+bench_mesh: bench/CMakeFiles/bench_mesh.dir/rule
+.PHONY : bench_mesh
+
+# fast build rule for target.
+bench_mesh/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_mesh.dir/build.make bench/CMakeFiles/bench_mesh.dir/build
+.PHONY : bench_mesh/fast
+
+# Convenience name for target.
+bench/CMakeFiles/render_mesh.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 bench/CMakeFiles/render_mesh.dir/rule
+.PHONY : bench/CMakeFiles/render_mesh.dir/rule
+
+# Convenience name for target.
+render_mesh: bench/CMakeFiles/render_mesh.dir/rule
+.PHONY : render_mesh
+
+# fast build rule for target.
+render_mesh/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/render_mesh.dir/build.make bench/CMakeFiles/render_mesh.dir/build
+.PHONY : render_mesh/fast
+
+bench_mesh.o: bench_mesh.c.o
+.PHONY : bench_mesh.o
+
+# target to build an object file
+bench_mesh.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_mesh.dir/build.make bench/CMakeFiles/bench_mesh.dir/bench_mesh.c.o
+.PHONY : bench_mesh.c.o
+
+bench_mesh.i: bench_mesh.c.i
+.PHONY : bench_mesh.i
+
+# target to preprocess a source file
+bench_mesh.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_mesh.dir/build.make bench/CMakeFiles/bench_mesh.dir/bench_mesh.c.i
+.PHONY : bench_mesh.c.i
+
+bench_mesh.s: bench_mesh.c.s
+.PHONY : bench_mesh.s
+
+# target to generate assembly for a file
+bench_mesh.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_mesh.dir/build.make bench/CMakeFiles/bench_mesh.dir/bench_mesh.c.s
+.PHONY : bench_mesh.c.s
+
+render_mesh.o: render_mesh.c.o
+.PHONY : render_mesh.o
+
+# target to build an object file
+render_mesh.c.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/render_mesh.dir/build.make bench/CMakeFiles/render_mesh.dir/render_mesh.c.o
+.PHONY : render_mesh.c.o
+
+render_mesh.i: render_mesh.c.i
+.PHONY : render_mesh.i
+
+# target to preprocess a source file
+render_mesh.c.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/render_mesh.dir/build.make bench/CMakeFiles/render_mesh.dir/render_mesh.c.i
+.PHONY : render_mesh.c.i
+
+render_mesh.s: render_mesh.c.s
+.PHONY : render_mesh.s
+
+# target to generate assembly for a file
+render_mesh.c.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/render_mesh.dir/build.make bench/CMakeFiles/render_mesh.dir/render_mesh.c.s
+.PHONY : render_mesh.c.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -135,6 +211,14 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... bench_mesh"
+	@echo "... render_mesh"
+	@echo "... bench_mesh.o"
+	@echo "... bench_mesh.i"
+	@echo "... bench_mesh.s"
+	@echo "... render_mesh.o"
+	@echo "... render_mesh.i"
+	@echo "... render_mesh.s"
 .PHONY : help
 
 

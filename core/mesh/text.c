@@ -173,108 +173,123 @@ int mc_parse_nastran_real(const char *s, size_t n, double *out)
     return 1;
 }
 
-/* Formats v with p significant digits in the shortest of its fixed and exponent
- * forms; returns the length written to out (cap bytes). */
-static int format_sig(double v, int p, int nastran, char *out, size_t cap)
+/* Removes trailing zeros after a decimal point (keeping the point) and a leading
+ * zero before it ("0.5" -> ".5", "-0.5" -> "-.5"); returns the new length. */
+static int tidy_fixed(char *t, int n)
 {
-    char e[48];
-    snprintf(e, sizeof e, "%.*e", p - 1, v);
-    /* split mantissa and exponent */
+    char *dot = memchr(t, '.', (size_t)n);
+    if (!dot) {
+        t[n++] = '.';
+        t[n] = 0;
+        return n;
+    }
+    while (n > 0 && t[n - 1] == '0' && t + n - 1 > dot)
+        t[--n] = 0;
+    if (t[0] == '0' && t[1] == '.' && n > 2) {
+        memmove(t, t + 1, (size_t)n);
+        n--;
+    } else if (t[0] == '-' && t[1] == '0' && t[2] == '.' && n > 3) {
+        memmove(t + 1, t + 2, (size_t)n - 1);
+        n--;
+    }
+    return n;
+}
+
+/* Exponent form with `digits` significant digits: "1.25e-7" or Nastran's "1.25-7". */
+static int format_exp(double v, int digits, int nastran, char *out, size_t cap)
+{
+    char e[64];
+    snprintf(e, sizeof e, "%.*e", digits - 1, v);
     char *ep = strchr(e, 'e');
     int ex = atoi(ep + 1);
     *ep = 0;
-    char mant[56];
-    snprintf(mant, sizeof mant, "%s", e);
-    /* exponent form: strip trailing zeros of the mantissa fraction */
-    char *dot = strchr(mant, '.');
-    if (dot) {
-        char *z = mant + strlen(mant) - 1;
-        while (z > dot && *z == '0')
-            *z-- = 0;
-    } else if (nastran) {
-        strcat(mant, ".");
-    }
-    char expf[80];
+    int n = tidy_fixed(e, (int)strlen(e));
+    if (e[n - 1] == '.' && !nastran)
+        e[--n] = 0; /* "2e5" is fine outside Nastran */
     if (ex == 0)
-        snprintf(expf, sizeof expf, "%s", mant);
-    else if (nastran)
-        snprintf(expf, sizeof expf, "%s%+d", mant, ex);
-    else
-        snprintf(expf, sizeof expf, "%se%d", mant, ex);
-    /* fixed form with the same significant digits */
-    char fix[48] = {0};
-    int have_fix = 0;
-    if (ex >= -6 && ex < 17) {
-        int dec = p - 1 - ex;
-        if (dec < 0)
-            dec = 0;
-        snprintf(fix, sizeof fix, "%.*f", dec, v);
-        char *d2 = strchr(fix, '.');
-        if (d2) {
-            char *z = fix + strlen(fix) - 1;
-            while (z > d2 && *z == '0')
-                *z-- = 0;
-        } else {
-            strcat(fix, ".");
-        }
-        /* a leading "0." may drop its zero: "-0.5" -> "-.5" (all readers take it) */
-        if (fix[0] == '0' && fix[1] == '.' && fix[2])
-            memmove(fix, fix + 1, strlen(fix));
-        else if (fix[0] == '-' && fix[1] == '0' && fix[2] == '.' && fix[3])
-            memmove(fix + 1, fix + 2, strlen(fix + 1));
-        have_fix = 1;
-    }
-    const char *best = expf;
-    if (have_fix && strlen(fix) <= strlen(expf))
-        best = fix;
-    return snprintf(out, cap, "%s", best);
+        return snprintf(out, cap, "%s", e);
+    return snprintf(out, cap, nastran ? "%s%+d" : "%se%d", e, ex);
+}
+
+/* Fixed form with `decimals` decimals, tidied. */
+static int format_fix(double v, int decimals, char *out, size_t cap)
+{
+    int n = snprintf(out, cap, "%.*f", decimals, v);
+    return tidy_fixed(out, n);
 }
 
 int mc_format_real(double v, int width, int nastran, char *out)
 {
-    if (!isfinite(v) || width < 1 || width > 32)
+    if (!isfinite(v) || width < 2 || width > 32)
         return 0;
     if (v == 0.0) {
-        if (width < 2)
-            return 0;
         memcpy(out, "0.", 3);
         return 2;
     }
-    char buf[48];
-    /* round-trip holds for every p >= p_min and fitting for every p <= p_max; the
-     * answer is p_min when it fits, else p_max. Both found by bisection. */
-    int lo = 1, hi = 17;
-    while (lo < hi) {
-        int mid = (lo + hi) / 2;
-        format_sig(v, mid, nastran, buf, sizeof buf);
-        double back;
-        if (mc_parse_nastran_real(buf, strlen(buf), &back) && back == v)
-            hi = mid;
-        else
-            lo = mid + 1;
-    }
-    int p_min = lo;
-    int n = format_sig(v, p_min, nastran, buf, sizeof buf);
-    if (n <= width) {
-        memcpy(out, buf, (size_t)n + 1);
-        return n;
-    }
-    lo = 1;
-    hi = p_min - 1;
-    int found = 0;
-    while (lo <= hi) {
-        int mid = (lo + hi) / 2;
-        int k = format_sig(v, mid, nastran, buf, sizeof buf);
-        if (k <= width) {
-            found = mid;
-            lo = mid + 1;
-        } else {
-            hi = mid - 1;
+    char buf[64];
+    /* wide fields: the shortest text that reads back, when %.15g already does */
+    if (width >= 18) {
+        snprintf(buf, sizeof buf, "%.15g", v);
+        double back = strtod(buf, NULL);
+        if (back == v) {
+            int n;
+            if (strchr(buf, 'e')) {
+                n = format_exp(v, 15, nastran, buf, sizeof buf);
+            } else {
+                n = tidy_fixed(buf, (int)strlen(buf));
+            }
+            if (n <= width) {
+                memcpy(out, buf, (size_t)n + 1);
+                return n;
+            }
         }
     }
-    if (!found)
+    double a = fabs(v);
+    int neg = v < 0;
+    int e10 = (int)floor(log10(a)); /* a in [10^e10, 10^(e10+1)) up to rounding */
+    /* fixed: integer digits, or leading zeros after the point */
+    int fix_sig = -1, fix_dec = 0;
+    if (e10 < 17 && e10 > -8) {
+        int intd = e10 >= 0 ? e10 + 1 : 0;
+        int dec = width - neg - intd - 1 + (e10 < 0 ? 1 : 0); /* "0." drops its zero */
+        int sig = e10 >= 0 ? intd + dec : dec + e10 + 1;
+        if (sig > 17) {
+            dec -= sig - 17;
+            sig = 17;
+        }
+        if (dec >= 0 && sig >= 1) {
+            fix_sig = sig;
+            fix_dec = dec;
+        }
+    }
+    /* exponent: the mantissa takes what the sign, the point and the exponent leave */
+    int eabs = abs(e10), elen = (nastran ? 1 : 1) + (e10 < 0 ? 1 : 0) + (eabs >= 100 ? 3 : eabs >= 10 ? 2 : 1);
+    if (nastran)
+        elen = 1 + (eabs >= 100 ? 3 : eabs >= 10 ? 2 : 1);
+    int exp_sig = width - neg - 1 - elen;
+    if (exp_sig > 17)
+        exp_sig = 17;
+    int n = 0;
+    for (int attempt = 0; attempt < 3; attempt++) {
+        if (fix_sig >= 1 && fix_sig >= exp_sig - 1) {
+            n = format_fix(v, fix_dec, buf, sizeof buf);
+            if (n <= width)
+                break;
+            fix_dec--; /* rounding carried into a new digit */
+            fix_sig--;
+            if (fix_dec < 0)
+                fix_sig = -1;
+            continue;
+        }
+        if (exp_sig < 1)
+            return 0;
+        n = format_exp(v, exp_sig, nastran, buf, sizeof buf);
+        if (n <= width)
+            break;
+        exp_sig--;
+    }
+    if (n <= 0 || n > width)
         return 0;
-    n = format_sig(v, found, nastran, buf, sizeof buf);
     memcpy(out, buf, (size_t)n + 1);
     return n;
 }
