@@ -3,7 +3,10 @@
 BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 DEB_PKGS = cmake make gcc g++ pkg-config libtinygltf-dev nlohmann-json3-dev libstb-dev \
-           libcmocka-dev nodejs npm
+           libcmocka-dev
+# node and npm may come from elsewhere (NodeSource's nodejs bundles npm and conflicts
+# with Debian's npm package): only when the commands are missing are Debian's installed
+NODE_PKGS = nodejs npm
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release -DMC_WERROR=ON
 
 .PHONY: all deps configure build tools demo test clean
@@ -14,6 +17,7 @@ deps:
 	@missing=""; for p in $(DEB_PKGS); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
+	if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then missing="$$missing $(NODE_PKGS)"; fi; \
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = 0 ]; then \
 	    echo "installing:$$missing"; \
