@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "gltf.h"
@@ -74,8 +75,44 @@ static void bad_bytes(void **state)
     mc_buf_free(&b);
 }
 
+static void truncated_glb(void **state)
+{
+    (void)state;
+    mc_leaf_params lp;
+    memset(&lp, 0, sizeof lp);
+    lp.target_nodes = 300;
+    mc_mesh m;
+    memset(&m, 0, sizeof m);
+    assert_int_equal(mc_template_leaf(&lp, &m), MC_OK);
+    mc_gltf_write_options o;
+    memset(&o, 0, sizeof o);
+    o.binary = 1;
+    o.up_axis = -1;
+    mc_buf b = {0};
+    char msg[256];
+    assert_int_equal(mc_gltf_write(&m, &o, &b, msg, sizeof msg), MC_OK);
+    /* every prefix is either an error or (the whole file) a mesh; never a crash */
+    for (size_t n = 0; n <= b.len; n += (n < 200 ? 1 : 37)) {
+        unsigned char *cut = malloc(n ? n : 1);
+        memcpy(cut, b.data, n);
+        mc_mesh r;
+        memset(&r, 0, sizeof r);
+        mc_status st = mc_gltf_read(cut, n, "", &r, msg, sizeof msg);
+        assert_true(st == MC_ERR_FORMAT || (st == MC_OK && n == b.len));
+        mc_mesh_free(&r);
+        free(cut);
+    }
+    mc_mesh r;
+    memset(&r, 0, sizeof r);
+    assert_int_equal(mc_gltf_read((const unsigned char *)b.data, b.len, "", &r, msg, sizeof msg), MC_OK);
+    assert_int_equal(r.elem_count, m.elem_count);
+    mc_mesh_free(&r);
+    mc_buf_free(&b);
+    mc_mesh_free(&m);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(sedan_round_trip), cmocka_unit_test(bad_bytes)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(sedan_round_trip), cmocka_unit_test(bad_bytes), cmocka_unit_test(truncated_glb)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
