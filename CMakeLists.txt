@@ -26,13 +26,13 @@ endif()
 
 find_package(OpenMP COMPONENTS C)
 find_package(TinyGLTF REQUIRED)
-find_package(PkgConfig)
-if(PkgConfig_FOUND)
-  pkg_check_modules(STB IMPORTED_TARGET stb)
-endif()
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(STB IMPORTED_TARGET stb)
 find_program(MC_NODE node)
 
-message(STATUS "morphcam: OpenMP ${OpenMP_C_FOUND}, tinygltf found, stb ${STB_FOUND}, node ${MC_NODE}")
+message(STATUS "morphcam: OpenMP ${OpenMP_C_FOUND}, OpenCV ${OpenCV_VERSION}, cJSON ${CJSON_VERSION}, stb ${STB_FOUND}, node ${MC_NODE}")
 
 add_subdirectory(core)
 add_subdirectory(app)

@@ -12,6 +12,8 @@
 #include "mc/quality.h"
 #include "mc/templates.h"
 #include "meshio.h"
+#include "mc/template.h"
+#include "profile_io.h"
 
 #define MC_VERSION "0.1.0"
 #define EXIT_RUNTIME 1
@@ -63,6 +65,7 @@ static const char *main_help =
     "commands:\n"
     "  demo                      generate the built-in sedan, its GLB and a summary\n"
     "  template sedan|leaf -o F  generate a built-in template mesh (any mesh format)\n"
+    "  template inspect MESH -o D  PCA frame, side contour, feature codes, control box CB0\n"
     "  convert IN OUT            convert between mesh formats (decks keep every line)\n"
     "  info MESH                 counts, bounding box, parts, node sets, element quality\n"
     "\n"
@@ -226,10 +229,137 @@ static int cmd_convert(int argc, char **argv)
     return 0;
 }
 
+
+/* ---- template inspect ---- */
+
+static int cmd_inspect(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        printf("usage: morphcam template inspect MESH -o DIR [--view side|top|front|plan] [--up x|y|z]\n"
+               "                                 [--resolution MM] [--lattice L,M,N] [--basis bernstein|bspline]\n"
+               "                                 [--features PINS.json] [--width PX]\n\n"
+               "Analyses a template (step 1 of the method) and writes DIR/profile.json (PCA frame, view,\n"
+               "outer contour with the node of each point, feature points, control box CB0 and its control\n"
+               "polygon) and DIR/profile.png (the projected mesh, contour, labelled features and lattice).\n"
+               "Feature points come from node sets named as feature codes, else are detected; PINS.json\n"
+               "(the \"features\" of a profile.json, edited) moves or adds named points.\n"
+               "Defaults: --view plan for a flat template (a leaf), else side; --up from the file (decks and STL z, OBJ and glTF y), CB0 12,6,2 Bernstein.\n");
+        return argc < 2 ? EXIT_USAGE : 0;
+    }
+    const char *mesh = NULL, *dir = NULL, *pins = NULL;
+    mc_analyze_options o;
+    memset(&o, 0, sizeof o);
+    o.up_axis = -1;
+    o.view = MC_VIEW_AUTO;
+    int width = 1800;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-o") && v) {
+            dir = v;
+            i++;
+        } else if (!strcmp(a, "--view") && v) {
+            if (!strcmp(v, "side")) o.view = MC_VIEW_SIDE;
+            else if (!strcmp(v, "top")) o.view = MC_VIEW_TOP;
+            else if (!strcmp(v, "front")) o.view = MC_VIEW_FRONT;
+            else if (!strcmp(v, "plan")) o.view = MC_VIEW_PLAN;
+            else return usage_error("template inspect", "unknown view '%s' (side, top, front, plan)", v);
+            i++;
+        } else if (!strcmp(a, "--up") && v) {
+            o.up_axis = !strcmp(v, "x") ? 0 : !strcmp(v, "y") ? 1 : !strcmp(v, "z") ? 2 : -2;
+            if (o.up_axis < -1)
+                return usage_error("template inspect", "unknown up axis '%s' (x, y, z)", v);
+            i++;
+        } else if (!strcmp(a, "--resolution") && v) {
+            if (!parse_pos(v, &o.contour.resolution))
+                return usage_error("template inspect", "--resolution wants a positive length, not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--lattice") && v) {
+            if (sscanf(v, "%d,%d,%d", &o.cb0.l, &o.cb0.m, &o.cb0.n) != 3 || o.cb0.l < 2 || o.cb0.m < 2 ||
+                o.cb0.n < 2 || o.cb0.l > 64 || o.cb0.m > 64 || o.cb0.n > 64)
+                return usage_error("template inspect", "--lattice wants L,M,N from 2 to 64, not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--basis") && v) {
+            if (!strcmp(v, "bernstein")) o.cb0.basis = MC_BASIS_BERNSTEIN;
+            else if (!strcmp(v, "bspline")) o.cb0.basis = MC_BASIS_BSPLINE;
+            else return usage_error("template inspect", "unknown basis '%s' (bernstein, bspline)", v);
+            i++;
+        } else if (!strcmp(a, "--features") && v) {
+            pins = v;
+            i++;
+        } else if (!strcmp(a, "--width") && v) {
+            width = atoi(v);
+            if (width < 200 || width > 20000)
+                return usage_error("template inspect", "--width wants 200 to 20000 pixels, not '%s'", v);
+            i++;
+        } else if (a[0] != '-' && !mesh) {
+            mesh = a;
+        } else {
+            return usage_error("template inspect", "unknown or incomplete option '%s'", a);
+        }
+    }
+    if (!mesh || !dir)
+        return usage_error("template inspect", "needs MESH and -o DIR%s", NULL);
+    char msg[600];
+    mc_loaded l;
+    mc_status st = mc_load_mesh(mesh, &l, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam template inspect: %s\n", msg);
+        return exit_for(st);
+    }
+    mc_template_profile p;
+    st = mc_template_analyze(&l.mesh, &o, &p);
+    if (st) {
+        fprintf(stderr, "morphcam template inspect: %s: %s\n", mesh,
+                st == MC_ERR_NUMERIC ? "the mesh has no extent in two directions (a point or a line) or non-finite "
+                                       "coordinates"
+                                     : mc_status_str(st));
+        mc_loaded_free(&l);
+        return exit_for(st == MC_ERR_NUMERIC ? MC_ERR_FORMAT : st);
+    }
+    if (pins && (st = mc_profile_apply_features(&p, pins, msg, sizeof msg))) {
+        fprintf(stderr, "morphcam template inspect: %s\n", msg);
+        mc_template_profile_free(&p);
+        mc_loaded_free(&l);
+        return exit_for(st);
+    }
+    if (pins) { /* CB0's control polygon follows the edited features */
+        mc_cb0_free(&p.cb0);
+        st = mc_cb0_build(&l.mesh, &p.view, &p.contour, p.features, p.feature_count, &o.cb0, &p.cb0);
+    }
+    char pj[4200], pp[4200];
+    snprintf(pj, sizeof pj, "%s/profile.json", dir);
+    snprintf(pp, sizeof pp, "%s/profile.png", dir);
+    if (!st)
+        st = mc_io_mkdirs(dir, msg, sizeof msg);
+    const char *base = strrchr(mesh, '/') ? strrchr(mesh, '/') + 1 : mesh;
+    if (!st)
+        st = mc_profile_write_json(&p, &l.mesh, base, pj, msg, sizeof msg);
+    if (!st)
+        st = mc_profile_write_png(&p, &l.mesh, width, pp, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam template inspect: %s\n", msg);
+        mc_template_profile_free(&p);
+        mc_loaded_free(&l);
+        return EXIT_RUNTIME;
+    }
+    printf("%s: %zu contour points, %zu piece%s, %zu feature points (%s), CB0 %dx%dx%d\n", mesh, p.contour.count,
+           p.pieces, p.pieces == 1 ? "" : "s", p.feature_count,
+           p.feature_count && p.features[0].from_set ? "from node sets" : "detected", p.cb0.lattice.l,
+           p.cb0.lattice.m, p.cb0.lattice.n);
+    for (size_t i = 0; i < p.feature_count; i++)
+        printf("  %-18s u %10.2f  v %10.2f\n", p.features[i].name, p.features[i].uv[0], p.features[i].uv[1]);
+    printf("wrote %s and %s\n", pj, pp);
+    mc_template_profile_free(&p);
+    mc_loaded_free(&l);
+    return 0;
+}
+
 /* ---- template ---- */
 
 static int cmd_template(int argc, char **argv)
 {
+    if (argc >= 2 && !strcmp(argv[1], "inspect"))
+        return cmd_inspect(argc - 1, argv + 1);
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         printf("usage: morphcam template sedan|leaf -o FILE [--nodes N] [--length MM] [--width MM]\n"
                "                         [--height MM] [--wheelbase MM]\n\n"
@@ -238,7 +368,8 @@ static int cmd_template(int argc, char **argv)
                "         rear_bumper, front_fender, front_door, rear_door, rear_quarter, greenhouse), wheel\n"
                "         arches cut out, feature codes as node sets; --nodes 3000 .. 20000000 (default 100000)\n"
                "  leaf   triangle shell blade in the x-y plane, node sets base and tip (default 20000 nodes)\n"
-               "FILE may be any mesh format (.k .bdf .inp .obj .stl .glb .gltf).\n");
+               "FILE may be any mesh format (.k .bdf .inp .obj .stl .glb .gltf).\n"
+               "'morphcam template inspect MESH -o DIR' analyses a template (see its --help).\n");
         return argc < 2 ? EXIT_USAGE : 0;
     }
     const char *kind = argv[1], *out = NULL;

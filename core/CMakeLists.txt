@@ -12,6 +12,11 @@ set(MC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/quality.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/sedan.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/leaf.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/template/frame.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/template/contour.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/template/features.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/template/lattice.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/template/analyze.c
 )
 set(MC_CORE_SOURCES ${MC_CORE_SOURCES} PARENT_SCOPE)
 add_library(mc_core STATIC ${MC_CORE_SOURCES})

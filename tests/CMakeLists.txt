@@ -23,12 +23,16 @@ mc_test(test_quality unit core/mesh/test_quality.c)
 mc_test(test_codecs golden core/mesh/test_codecs.c)
 mc_test(test_templates golden core/mesh/test_templates.c)
 mc_test(test_gltf golden app/test_gltf.c)
+mc_test(test_template golden core/template/test_template.c)
 
 # Truncation and corruption loop against a copy of core built with AddressSanitizer
 # and UBSan, whatever the main build type.
 add_library(mc_core_asan STATIC ${MC_CORE_SOURCES})
 target_include_directories(mc_core_asan PUBLIC ${CMAKE_SOURCE_DIR}/core/include)
 target_compile_options(mc_core_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g)
+if(OpenMP_C_FOUND)
+  target_link_libraries(mc_core_asan PRIVATE OpenMP::OpenMP_C)
+endif()
 add_executable(test_truncation core/mesh/test_truncation.c)
 target_compile_options(test_truncation PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -g)
 target_link_options(test_truncation PRIVATE -fsanitize=address,undefined)

@@ -62,6 +62,35 @@ fi
 
 validate *.glb sedan.gltf
 
+# template inspect: profile.json and profile.png; edited feature pins; detected features
+check "inspect sedan" "$M" template inspect sedan.k -o insp_sedan
+check "profile.json and profile.png written" [ -s insp_sedan/profile.json ] && [ -s insp_sedan/profile.png ]
+check "profile.json parses and has the 15 codes" node -e '
+  const p = JSON.parse(require("fs").readFileSync("insp_sedan/profile.json"));
+  const names = p.features.map((f) => f.name);
+  if (names.length !== 15 || !names.includes("roof_front") || p.cb0.counts.join() !== "12,6,2") process.exit(1);'
+node -e '
+  const p = JSON.parse(require("fs").readFileSync("insp_sedan/profile.json"));
+  const f = p.features.find((f) => f.name === "nose");
+  console.log(JSON.stringify({features: [{name: "nose", uv: [f.uv[0] + 5, f.uv[1] + 300]}, {name: "code_mirror", uv: [0, 0]}]}));' >pins.json
+check "inspect with edited pins" "$M" template inspect sedan.k --features pins.json -o insp_pins
+check "the pinned nose moved and the new pin exists" node -e '
+  const a = JSON.parse(require("fs").readFileSync("insp_sedan/profile.json")), b = JSON.parse(require("fs").readFileSync("insp_pins/profile.json"));
+  const na = a.features.find((f) => f.name === "nose"), nb = b.features.find((f) => f.name === "nose");
+  if (!nb || Math.abs(nb.uv[1] - na.uv[1]) < 100 || !b.features.find((f) => f.name === "code_mirror")) process.exit(1);'
+check "inspect leaf (plan view chosen)" "$M" template inspect leaf.glb -o insp_leaf
+check "leaf profile is a plan view" grep -q '"kind":[[:space:]]*"plan"' insp_leaf/profile.json
+check "inspect with a B-spline lattice" "$M" template inspect sedan.obj --basis bspline --lattice 10,5,3 -o insp_bs
+if [ -d "$DATA/meshes" ]; then
+  check "inspect the crash deck (features detected)" "$M" template inspect "$DATA/meshes/lsdyna_car6_crash_lsopt.k" -o insp_car6
+  check "inspect a Y-up OBJ" "$M" template inspect "$DATA/meshes/lowpoly_sedan_dala00/car.obj" -o insp_obj
+fi
+printf '{"features": [{"name": "nose", "uv": [1, 2]},\n  {"name": 5}\n' >bad_pins.json
+expect_exit 2 "bad_pins.json" "$M" template inspect sedan.k --features bad_pins.json -o insp_bad
+printf '*KEYWORD\n*NODE\n1,0,0,0\n2,1,1,1\n3,2,2,2\n*END\n' >line.k
+expect_exit 2 "no extent in two directions" "$M" template inspect line.k -o insp_line
+expect_exit 2 "unknown view" "$M" template inspect sedan.k --view oblique -o x
+
 # bad input: exit 2, file (and line) named, nothing written
 expect_exit 2 "missing.k" "$M" info missing.k
 : >empty.k
