@@ -14,6 +14,8 @@
 #include "meshio.h"
 #include "mc/template.h"
 #include "profile_io.h"
+#include "image.h"
+#include "mc/contour.h"
 
 #define MC_VERSION "0.1.0"
 #define EXIT_RUNTIME 1
@@ -68,6 +70,7 @@ static const char *main_help =
     "  template inspect MESH -o D  PCA frame, side contour, feature codes, control box CB0\n"
     "  convert IN OUT            convert between mesh formats (decks keep every line)\n"
     "  info MESH                 counts, bounding box, parts, node sets, element quality\n"
+    "  gvf IMAGE -o FIELD.pfm    gradient vector flow field of an image (or --edge EDGE.pfm)\n"
     "\n"
     "mesh formats by extension: .k .key .dyn (LS-DYNA), .bdf .nas .dat .blk .fem (Nastran),\n"
     ".inp (Abaqus), .obj, .stl, .glb, .gltf\n"
@@ -229,6 +232,146 @@ static int cmd_convert(int argc, char **argv)
     return 0;
 }
 
+
+
+/* ---- gvf ---- */
+
+static int cmd_gvf(int argc, char **argv)
+{
+    if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: morphcam gvf IMAGE|--edge EDGE.pfm -o FIELD.pfm [--mu 0.2] [--iterations N | --tol T]\n"
+               "                    [--scheme reference|fast] [--sigma PX] [--edge-out EDGE.pfm]\n\n"
+               "Computes the gradient vector flow field (Xu & Prince 1998) and writes it as a 3-channel\n"
+               "Portable Float Map: u (x, right) in the first channel, v (y, down) in the second, 0 in the\n"
+               "third (OpenCV reads it; it shows them as R, G, B). From IMAGE: the channels are smoothed by\n"
+               "a Gaussian (--sigma, default 1 px) and the edge map is the colour structure tensor's largest\n"
+               "eigenvalue (|grad I|^2 for gray), normalised to [0, 1]. --edge takes f as given (normalised).\n"
+               "--scheme reference is Xu and Prince's published iteration (--iterations, default 80, or\n"
+               "until a sweep changes less than --tol); fast (default) is a multigrid solver of the same\n"
+               "equations, to --tol (default 1e-6) or 40 V-cycles.\n");
+        return 0;
+    }
+    const char *img = NULL, *edge = NULL, *out = NULL, *edge_out = NULL;
+    double mu = 0.2, tol = 0, sigma = 1.0;
+    int iterations = 0, reference = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-o") && v) { out = v; i++; }
+        else if (!strcmp(a, "--edge") && v) { edge = v; i++; }
+        else if (!strcmp(a, "--edge-out") && v) { edge_out = v; i++; }
+        else if (!strcmp(a, "--mu") && v) {
+            if (!parse_pos(v, &mu) || mu > 0.25)
+                return usage_error("gvf", "--mu wants a value in (0, 0.25], not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--sigma") && v) {
+            char *e;
+            sigma = strtod(v, &e);
+            if (*e || sigma < 0 || sigma > 50)
+                return usage_error("gvf", "--sigma wants 0 to 50 pixels, not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--iterations") && v) {
+            size_t n;
+            if (!parse_size(v, &n) || n > 10000000)
+                return usage_error("gvf", "--iterations wants a positive count, not '%s'", v);
+            iterations = (int)n;
+            i++;
+        } else if (!strcmp(a, "--tol") && v) {
+            if (!parse_pos(v, &tol))
+                return usage_error("gvf", "--tol wants a positive number, not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--scheme") && v) {
+            if (!strcmp(v, "reference")) reference = 1;
+            else if (!strcmp(v, "fast")) reference = 0;
+            else return usage_error("gvf", "unknown scheme '%s' (reference, fast)", v);
+            i++;
+        } else if (a[0] != '-' && !img) {
+            img = a;
+        } else {
+            return usage_error("gvf", "unknown or incomplete option '%s'", a);
+        }
+    }
+    if ((!img && !edge) || (img && edge) || !out)
+        return usage_error("gvf", "needs IMAGE or --edge EDGE.pfm, and -o FIELD.pfm%s", NULL);
+    char msg[600];
+    mc_plane f;
+    memset(&f, 0, sizeof f);
+    mc_status st;
+    if (edge) {
+        st = mc_pfm_read(edge, &f, msg, sizeof msg);
+        if (st) {
+            fprintf(stderr, "morphcam gvf: %s\n", msg);
+            return exit_for(st);
+        }
+    } else {
+        mc_image im;
+        st = mc_image_load(img, &im, msg, sizeof msg);
+        if (st) {
+            fprintf(stderr, "morphcam gvf: %s\n", msg);
+            return exit_for(st);
+        }
+        int nc = im.has_alpha ? im.channels - 1 : im.channels;
+        mc_plane ch[4];
+        float *scratch = malloc(sizeof(float) * (size_t)im.w * im.h);
+        f.w = im.w;
+        f.h = im.h;
+        f.stride = (size_t)im.w;
+        f.data = malloc(sizeof(float) * (size_t)im.w * im.h);
+        if (!scratch || !f.data) {
+            free(scratch);
+            free(f.data);
+            mc_image_free(&im);
+            return EXIT_RUNTIME;
+        }
+        for (int c = 0; c < nc; c++) {
+            ch[c] = mc_image_plane(&im, c);
+            mc_plane_gaussian(&ch[c], sigma, scratch);
+        }
+        if (mc_edge_map(ch, nc, &f) == MC_ADJUSTED)
+            fprintf(stderr, "morphcam gvf: %s: warning: the image is flat; the field is zero\n", img);
+        free(scratch);
+        mc_image_free(&im);
+    }
+    if (edge_out && (st = mc_pfm_write(edge_out, &f, 1, msg, sizeof msg))) {
+        fprintf(stderr, "morphcam gvf: %s\n", msg);
+        free(f.data);
+        return EXIT_RUNTIME;
+    }
+    size_t n = (size_t)f.w * f.h;
+    float *uv = malloc(sizeof(float) * 3 * n);
+    if (!uv) {
+        free(f.data);
+        return EXIT_RUNTIME;
+    }
+    mc_plane P[3] = {{f.w, f.h, (size_t)f.w, uv}, {f.w, f.h, (size_t)f.w, uv + n}, {f.w, f.h, (size_t)f.w, uv + 2 * n}};
+    memset(uv + 2 * n, 0, sizeof(float) * n);
+    clock_t t0 = clock();
+    if (reference) {
+        int done = 0;
+        st = mc_gvf_reference(&f, mu, iterations ? iterations : (tol > 0 ? 10000000 : 80), tol, &P[0], &P[1], &done);
+        if (!st)
+            printf("reference: %d sweeps, %.2f s CPU\n", done, (double)(clock() - t0) / CLOCKS_PER_SEC);
+    } else {
+        float *scratch = malloc(sizeof(float) * mc_gvf_scratch_size(f.w, f.h));
+        mc_gvf_stats gs;
+        st = scratch ? mc_gvf_fast(&f, mu, tol, iterations ? iterations : 40, &P[0], &P[1], scratch, &gs) : MC_ERR_NOMEM;
+        if (!st)
+            printf("fast: %d V-cycles on %d levels, residual %.2e, %.3f s CPU\n", gs.cycles, gs.levels, gs.residual,
+                   (double)(clock() - t0) / CLOCKS_PER_SEC);
+        free(scratch);
+    }
+    if (!st)
+        st = mc_pfm_write(out, P, 3, msg, sizeof msg);
+    else
+        snprintf(msg, sizeof msg, "%s", mc_status_str(st));
+    free(uv);
+    free(f.data);
+    if (st) {
+        fprintf(stderr, "morphcam gvf: %s\n", msg);
+        return EXIT_RUNTIME;
+    }
+    printf("wrote %s (%dx%d, u v 0)\n", out, P[0].w, P[0].h);
+    return 0;
+}
 
 /* ---- template inspect ---- */
 
@@ -529,6 +672,8 @@ int main(int argc, char **argv)
         return cmd_convert(argc - 1, argv + 1);
     if (!strcmp(c, "template"))
         return cmd_template(argc - 1, argv + 1);
+    if (!strcmp(c, "gvf"))
+        return cmd_gvf(argc - 1, argv + 1);
     if (!strcmp(c, "demo"))
         return cmd_demo(argc - 1, argv + 1);
     fprintf(stderr, "morphcam: unknown command '%s'\n\n%s", c, main_help);

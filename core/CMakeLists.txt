@@ -17,6 +17,8 @@ set(MC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/template/features.c
   ${CMAKE_CURRENT_SOURCE_DIR}/template/lattice.c
   ${CMAKE_CURRENT_SOURCE_DIR}/template/analyze.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour/image.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour/gvf.c
 )
 set(MC_CORE_SOURCES ${MC_CORE_SOURCES} PARENT_SCOPE)
 add_library(mc_core STATIC ${MC_CORE_SOURCES})

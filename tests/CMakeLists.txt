@@ -24,6 +24,7 @@ mc_test(test_codecs golden core/mesh/test_codecs.c)
 mc_test(test_templates golden core/mesh/test_templates.c)
 mc_test(test_gltf golden app/test_gltf.c)
 mc_test(test_template golden core/template/test_template.c)
+mc_test(test_gvf golden core/contour/test_gvf.c)
 
 # Truncation and corruption loop against a copy of core built with AddressSanitizer
 # and UBSan, whatever the main build type.

@@ -1,0 +1,151 @@
+/* Image preprocessing on float planes: bilinear resize, separable Gaussian blur, the
+ * colour edge map (Di Zenzo's structure tensor) and normalisation. Depends on
+ * mc/contour.h and libm. */
+#include "mc/contour.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PX(p, x, y) ((p)->data[(size_t)(y) * (p)->stride + (size_t)(x)])
+
+mc_status mc_plane_resize(const mc_plane *s, mc_plane *d)
+{
+    if (!s || !d || s->w < 1 || s->h < 1 || d->w < 1 || d->h < 1 || !s->data || !d->data)
+        return MC_ERR_INVALID_ARG;
+    double sx = (double)s->w / d->w, sy = (double)s->h / d->h;
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < d->h; y++) {
+        double fy = (y + 0.5) * sy - 0.5;
+        if (fy < 0) fy = 0;
+        int y0 = (int)fy;
+        if (y0 > s->h - 1) y0 = s->h - 1;
+        int y1 = y0 + 1 < s->h ? y0 + 1 : s->h - 1;
+        float ty = (float)(fy - y0);
+        for (int x = 0; x < d->w; x++) {
+            double fx = (x + 0.5) * sx - 0.5;
+            if (fx < 0) fx = 0;
+            int x0 = (int)fx;
+            if (x0 > s->w - 1) x0 = s->w - 1;
+            int x1 = x0 + 1 < s->w ? x0 + 1 : s->w - 1;
+            float tx = (float)(fx - x0);
+            float a = PX(s, x0, y0) + tx * (PX(s, x1, y0) - PX(s, x0, y0));
+            float b = PX(s, x0, y1) + tx * (PX(s, x1, y1) - PX(s, x0, y1));
+            PX(d, x, y) = a + ty * (b - a);
+        }
+    }
+    return MC_OK;
+}
+
+static int mirror(int i, int n)
+{
+    while (i < 0 || i >= n) {
+        if (i < 0)
+            i = -i - 1;
+        if (i >= n)
+            i = 2 * n - i - 1;
+    }
+    return i;
+}
+
+mc_status mc_plane_gaussian(mc_plane *p, double sigma, float *scratch)
+{
+    if (!p || !p->data || p->w < 1 || p->h < 1)
+        return MC_ERR_INVALID_ARG;
+    if (!(sigma > 0))
+        return MC_OK;
+    if (!scratch)
+        return MC_ERR_INVALID_ARG;
+    int r = (int)ceil(3 * sigma);
+    if (r > 200)
+        r = 200;
+    float k[401];
+    double sum = 0;
+    for (int i = -r; i <= r; i++)
+        sum += k[i + r] = (float)exp(-0.5 * i * i / (sigma * sigma));
+    for (int i = 0; i <= 2 * r; i++)
+        k[i] = (float)(k[i] / sum);
+    int w = p->w, h = p->h;
+    /* horizontal into scratch (w x h, packed), vertical back */
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < h; y++) {
+        const float *row = p->data + (size_t)y * p->stride;
+        float *o = scratch + (size_t)y * w;
+        for (int x = 0; x < w; x++) {
+            float acc = 0;
+            if (x >= r && x + r < w) {
+                for (int i = -r; i <= r; i++)
+                    acc += k[i + r] * row[x + i];
+            } else {
+                for (int i = -r; i <= r; i++)
+                    acc += k[i + r] * row[mirror(x + i, w)];
+            }
+            o[x] = acc;
+        }
+    }
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < h; y++) {
+        float *o = p->data + (size_t)y * p->stride;
+        for (int x = 0; x < w; x++)
+            o[x] = 0;
+        for (int i = -r; i <= r; i++) {
+            const float *src = scratch + (size_t)mirror(y + i, h) * w;
+            float kk = k[i + r];
+            for (int x = 0; x < w; x++)
+                o[x] += kk * src[x];
+        }
+    }
+    return MC_OK;
+}
+
+mc_status mc_plane_normalize(mc_plane *f)
+{
+    if (!f || !f->data || f->w < 1 || f->h < 1)
+        return MC_ERR_INVALID_ARG;
+    float lo = INFINITY, hi = -INFINITY;
+    for (int y = 0; y < f->h; y++)
+        for (int x = 0; x < f->w; x++) {
+            float v = PX(f, x, y);
+            if (v < lo) lo = v;
+            if (v > hi) hi = v;
+        }
+    if (!(hi > lo)) {
+        for (int y = 0; y < f->h; y++)
+            for (int x = 0; x < f->w; x++)
+                PX(f, x, y) = 0;
+        return MC_ADJUSTED;
+    }
+    float s = 1.0f / (hi - lo);
+    for (int y = 0; y < f->h; y++)
+        for (int x = 0; x < f->w; x++)
+            PX(f, x, y) = (PX(f, x, y) - lo) * s;
+    return MC_OK;
+}
+
+mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
+{
+    if (!ch || nc < 1 || nc > 8 || !out || !out->data)
+        return MC_ERR_INVALID_ARG;
+    int w = out->w, h = out->h;
+    for (int c = 0; c < nc; c++)
+        if (ch[c].w != w || ch[c].h != h || !ch[c].data)
+            return MC_ERR_INVALID_ARG;
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < h; y++) {
+        int ym = y > 0 ? y - 1 : (h > 1 ? 1 : 0), yp = y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0);
+        for (int x = 0; x < w; x++) {
+            int xm = x > 0 ? x - 1 : (w > 1 ? 1 : 0), xp = x + 1 < w ? x + 1 : (w > 1 ? w - 2 : 0);
+            float gxx = 0, gyy = 0, gxy = 0;
+            for (int c = 0; c < nc; c++) {
+                float gx = 0.5f * (PX(&ch[c], xp, y) - PX(&ch[c], xm, y));
+                float gy = 0.5f * (PX(&ch[c], x, yp) - PX(&ch[c], x, ym));
+                gxx += gx * gx;
+                gyy += gy * gy;
+                gxy += gx * gy;
+            }
+            float tr = 0.5f * (gxx + gyy), df = 0.5f * (gxx - gyy);
+            PX(out, x, y) = tr + sqrtf(df * df + gxy * gxy);
+        }
+    }
+    return mc_plane_normalize(out);
+}

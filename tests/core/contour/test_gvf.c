@@ -1,0 +1,159 @@
+/* Preprocessing and gradient vector flow: the reference iteration against sweeps
+ * computed by hand, the multigrid solver against the converged reference (1e-4 in max
+ * norm, the issue's floor; they agree to about 1e-6 in float), edge maps, blur and
+ * resize on images with known answers. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mc/contour.h"
+
+static mc_plane plane(int w, int h)
+{
+    mc_plane p = {w, h, (size_t)w, calloc((size_t)w * h, sizeof(float))};
+    return p;
+}
+
+static void reference_by_hand(void **state)
+{
+    (void)state;
+    /* f: a horizontal ramp 0, 0.5, 1 in each of 3 rows. Mirrored border (ghost -1 = pixel
+     * 1): f_x = 0, 0.5, 0; f_y = 0; b = 0, 0.25, 0; u0 = f_x.
+     * Sweep 1: L(u) at x = 0 is 0.5 + 0.5 - 0 = 1, at x = 1 it is 0 + 0 + 0.5 + 0.5 - 2 = -1,
+     * at x = 2 it is 1 again; b (u - f_x) = 0; so u = mu, 0.5 - mu, mu = 0.2, 0.3, 0.2.
+     * Sweep 2: L at x = 0 is 0.3 + 0.3 + 0.2 + 0.2 - 0.8 = 0.2 -> 0.2 + 0.04 = 0.24; at
+     * x = 1 it is 0.2 + 0.2 + 0.3 + 0.3 - 1.2 = -0.2 -> 0.3 - 0.04 - 0.25 (0.3 - 0.5) = 0.31. */
+    for (int scaled = 0; scaled < 2; scaled++) {
+        mc_plane f = plane(3, 3), u = plane(3, 3), v = plane(3, 3);
+        for (int y = 0; y < 3; y++)
+            for (int x = 0; x < 3; x++)
+                f.data[y * 3 + x] = scaled ? 7.0f + 3.0f * x : 0.5f * x; /* normalisation undoes the scale */
+        int done;
+        assert_int_equal(mc_gvf_reference(&f, 0.2, 1, 0, &u, &v, &done), MC_OK);
+        assert_int_equal(done, 1);
+        for (int y = 0; y < 3; y++) {
+            assert_true(fabsf(u.data[y * 3 + 0] - 0.2f) < 1e-7f);
+            assert_true(fabsf(u.data[y * 3 + 1] - 0.3f) < 1e-7f);
+            assert_true(fabsf(u.data[y * 3 + 2] - 0.2f) < 1e-7f);
+            for (int x = 0; x < 3; x++)
+                assert_true(fabsf(v.data[y * 3 + x]) < 1e-12f);
+        }
+        for (int y = 0; y < 3; y++)
+            for (int x = 0; x < 3; x++)
+                f.data[y * 3 + x] = 0.5f * x;
+        assert_int_equal(mc_gvf_reference(&f, 0.2, 2, 0, &u, &v, &done), MC_OK);
+        for (int y = 0; y < 3; y++) {
+            assert_true(fabsf(u.data[y * 3 + 0] - 0.24f) < 1e-7f);
+            assert_true(fabsf(u.data[y * 3 + 1] - 0.31f) < 1e-7f);
+            assert_true(fabsf(u.data[y * 3 + 2] - 0.24f) < 1e-7f);
+        }
+        free(f.data);
+        free(u.data);
+        free(v.data);
+    }
+}
+
+/* a blurred ellipse with a notch: edges of several orientations and a concavity */
+static void test_image(mc_plane *img, unsigned seed)
+{
+    int w = img->w, h = img->h;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double dx = x - 0.47 * w, dy = y - 0.53 * h;
+            int in = dx * dx / (0.3 * w * 0.3 * w) + dy * dy / (0.28 * h * 0.28 * h) < 1;
+            if (x > 0.45 * w && x < 0.55 * w && y > 0.5 * h)
+                in = 0;
+            seed = seed * 1103515245u + 12345u;
+            img->data[(size_t)y * w + x] = (in ? 0.8f : 0.2f) + 0.02f * (float)((seed >> 16) % 100) / 100.0f;
+        }
+}
+
+static void fast_agrees_with_converged_reference(void **state)
+{
+    (void)state;
+    const int sizes[2][2] = {{64, 48}, {97, 61}};
+    for (int s = 0; s < 2; s++) {
+        int w = sizes[s][0], h = sizes[s][1];
+        mc_plane img = plane(w, h), f = plane(w, h), f2 = plane(w, h), u1 = plane(w, h), v1 = plane(w, h),
+                 u2 = plane(w, h), v2 = plane(w, h);
+        float *scratch = malloc(sizeof(float) * (size_t)w * h);
+        test_image(&img, 7u + (unsigned)s);
+        assert_int_equal(mc_plane_gaussian(&img, 1.5, scratch), MC_OK);
+        assert_int_equal(mc_edge_map(&img, 1, &f), MC_OK);
+        memcpy(f2.data, f.data, sizeof(float) * (size_t)w * h);
+        int done;
+        assert_int_equal(mc_gvf_reference(&f, 0.2, 2000000, 1e-11, &u1, &v1, &done), MC_OK);
+        assert_true(done < 2000000); /* converged */
+        float *gs = malloc(sizeof(float) * mc_gvf_scratch_size(w, h));
+        mc_gvf_stats st;
+        assert_int_equal(mc_gvf_fast(&f2, 0.2, 1e-7, 60, &u2, &v2, gs, &st), MC_OK);
+        double md = 0;
+        for (size_t i = 0; i < (size_t)w * h; i++)
+            md = fmax(md, fmax(fabs(u1.data[i] - u2.data[i]), fabs(v1.data[i] - v2.data[i])));
+        print_message("%dx%d: reference %d sweeps, fast %d V-cycles (residual %.1e): max difference %.2e\n", w, h,
+                      done, st.cycles, st.residual, md);
+        assert_true(md <= 1e-4);
+        /* the field points at the edges: at the ellipse's far left, outside, u > 0 */
+        assert_true(u2.data[(size_t)(h / 2) * w + 2] > 0);
+        free(gs);
+        free(scratch);
+        free(img.data); free(f.data); free(f2.data); free(u1.data); free(v1.data); free(u2.data); free(v2.data);
+    }
+}
+
+static void edge_map_blur_resize(void **state)
+{
+    (void)state;
+    int w = 40, h = 30;
+    mc_plane r = plane(w, h), g = plane(w, h), b = plane(w, h), f = plane(w, h);
+    /* red | green halves of equal luminance-ish: the colour edge map sees the boundary */
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            r.data[y * w + x] = x < 20 ? 1.0f : 0.0f;
+            g.data[y * w + x] = x < 20 ? 0.0f : 1.0f;
+        }
+    mc_plane ch[3] = {r, g, b};
+    assert_int_equal(mc_edge_map(ch, 3, &f), MC_OK);
+    assert_true(f.data[10 * w + 19] > 0.99f && f.data[10 * w + 20] > 0.99f && f.data[10 * w + 5] == 0.0f);
+    /* a flat image: f is zero and the call says so */
+    mc_plane flat = plane(w, h);
+    assert_int_equal(mc_edge_map(&flat, 1, &f), MC_ADJUSTED);
+    /* blur keeps a constant image and spreads an impulse with unit sum */
+    float *scratch = malloc(sizeof(float) * (size_t)w * h);
+    for (int i = 0; i < w * h; i++)
+        flat.data[i] = 0.5f;
+    assert_int_equal(mc_plane_gaussian(&flat, 2.0, scratch), MC_OK);
+    for (int i = 0; i < w * h; i++)
+        assert_true(fabsf(flat.data[i] - 0.5f) < 1e-6f);
+    memset(flat.data, 0, sizeof(float) * (size_t)w * h);
+    flat.data[15 * w + 20] = 1;
+    mc_plane_gaussian(&flat, 2.0, scratch);
+    double sum = 0;
+    for (int i = 0; i < w * h; i++)
+        sum += flat.data[i];
+    assert_true(fabs(sum - 1) < 1e-5);
+    /* resize: a ramp in pixel-centre coordinates stays that ramp */
+    mc_plane ramp = plane(w, h), small = plane(20, 15);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            ramp.data[y * w + x] = (float)x;
+    assert_int_equal(mc_plane_resize(&ramp, &small), MC_OK);
+    for (int x = 1; x < 19; x++)
+        assert_true(fabsf(small.data[5 * 20 + x] - (2.0f * x + 0.5f)) < 1e-4f);
+    assert_int_equal(mc_gvf_reference(&f, 0, 1, 0, &r, &g, NULL), MC_ERR_INVALID_ARG);
+    free(scratch);
+    free(r.data); free(g.data); free(b.data); free(f.data); free(flat.data); free(ramp.data); free(small.data);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(reference_by_hand),
+                                       cmocka_unit_test(fast_agrees_with_converged_reference),
+                                       cmocka_unit_test(edge_map_blur_resize)};
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
