@@ -19,6 +19,8 @@ typedef struct mc_rgb {
 
 /** A w x h canvas filled with bg; NULL when out of memory or for a bad size. */
 mc_canvas *mc_canvas_create(int w, int h, mc_rgb bg);
+/** A canvas holding an image's colour (planes R, G, B in [0, 1], or one gray plane). */
+mc_canvas *mc_canvas_from_planes(const float *const *planes, int count, int w, int h, size_t stride);
 /** Destroying NULL is a no-op. */
 void mc_canvas_destroy(mc_canvas *c);
 void mc_canvas_line(mc_canvas *c, double x0, double y0, double x1, double y1, mc_rgb col, int thickness);

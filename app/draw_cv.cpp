@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -29,6 +30,27 @@ extern "C" mc_canvas *mc_canvas_create(int w, int h, mc_rgb bg)
     try {
         mc_canvas *c = new mc_canvas;
         c->img = cv::Mat(h, w, CV_8UC3, bgr(bg));
+        return c;
+    } catch (...) {
+        return nullptr;
+    }
+}
+
+extern "C" mc_canvas *mc_canvas_from_planes(const float *const *planes, int count, int w, int h, size_t stride)
+{
+    if (!planes || (count != 1 && count != 3) || w <= 0 || h <= 0)
+        return nullptr;
+    try {
+        mc_canvas *c = new mc_canvas;
+        c->img = cv::Mat(h, w, CV_8UC3);
+        for (int y = 0; y < h; y++) {
+            unsigned char *row = c->img.ptr<unsigned char>(y);
+            for (int x = 0; x < w; x++)
+                for (int k = 0; k < 3; k++) {
+                    float v = planes[count == 3 ? 2 - k : 0][(size_t)y * stride + x];
+                    row[3 * x + k] = (unsigned char)std::lround(255 * (v < 0 ? 0 : v > 1 ? 1 : v));
+                }
+        }
         return c;
     } catch (...) {
         return nullptr;

@@ -2,6 +2,7 @@
  * Exit codes: 0 ok, 1 runtime failure, 2 bad usage or bad input.
  * Depends on core (the mc headers) and the app's meshio, io, gltf modules. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@
 #include "mc/template.h"
 #include "profile_io.h"
 #include "image.h"
+#include "draw.h"
 #include "mc/contour.h"
 
 #define MC_VERSION "0.1.0"
@@ -70,6 +72,7 @@ static const char *main_help =
     "  template inspect MESH -o D  PCA frame, side contour, feature codes, control box CB0\n"
     "  convert IN OUT            convert between mesh formats (decks keep every line)\n"
     "  info MESH                 counts, bounding box, parts, node sets, element quality\n"
+    "  contour IMAGE -o C.csv    the object's closed subpixel contour (GVF snake), --overlay PNG\n"
     "  gvf IMAGE -o FIELD.pfm    gradient vector flow field of an image (or --edge EDGE.pfm)\n"
     "\n"
     "mesh formats by extension: .k .key .dyn (LS-DYNA), .bdf .nas .dat .blk .fem (Nastran),\n"
@@ -233,6 +236,148 @@ static int cmd_convert(int argc, char **argv)
 }
 
 
+
+
+/* ---- contour ---- */
+
+static int cmd_contour(int argc, char **argv)
+{
+    if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: morphcam contour IMAGE -o CONTOUR.csv [--overlay OVERLAY.png] [--background PLATE]\n"
+               "                        [--mu 0.2] [--work PX] [--sigma PX]\n\n"
+               "Finds the object's closed subpixel contour: the object is the image's alpha channel when it\n"
+               "has one, else what differs from the background plate (an empty-studio shot) or from the\n"
+               "frame border's colour; its outline starts a GVF snake on a working image (--work, longest side,\n"
+               "default 640 px), and the result is polished on the full-resolution edge map.\n"
+               "CONTOUR.csv: header x,y, one point per pixel of arc length, input pixel coordinates (pixel\n"
+               "centres at integers, x right, y down), closed (the first point is not repeated).\n"
+               "Exit 2 for a frame with no object (blank, or nothing differing from the backdrop).\n");
+        return 0;
+    }
+    const char *img = NULL, *out = NULL, *overlay = NULL, *plate = NULL;
+    mc_contour_params cp;
+    memset(&cp, 0, sizeof cp);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(a, "-o") && v) { out = v; i++; }
+        else if (!strcmp(a, "--overlay") && v) { overlay = v; i++; }
+        else if (!strcmp(a, "--background") && v) { plate = v; i++; }
+        else if (!strcmp(a, "--mu") && v) {
+            if (!parse_pos(v, &cp.mu) || cp.mu > 0.25)
+                return usage_error("contour", "--mu wants a value in (0, 0.25], not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--sigma") && v) {
+            if (!parse_pos(v, &cp.sigma_px) || cp.sigma_px > 20)
+                return usage_error("contour", "--sigma wants (0, 20] pixels, not '%s'", v);
+            i++;
+        } else if (!strcmp(a, "--work") && v) {
+            size_t wpx;
+            if (!parse_size(v, &wpx) || wpx < 64 || wpx > 8192)
+                return usage_error("contour", "--work wants 64 to 8192 pixels, not '%s'", v);
+            cp.work_px = (int)wpx;
+            i++;
+        } else if (a[0] != '-' && !img) {
+            img = a;
+        } else {
+            return usage_error("contour", "unknown or incomplete option '%s'", a);
+        }
+    }
+    if (!img || !out)
+        return usage_error("contour", "needs IMAGE and -o CONTOUR.csv%s", NULL);
+    char msg[600];
+    mc_image im, bgim;
+    memset(&bgim, 0, sizeof bgim);
+    mc_status st = mc_image_load(img, &im, msg, sizeof msg);
+    if (st) {
+        fprintf(stderr, "morphcam contour: %s\n", msg);
+        return exit_for(st);
+    }
+    if (plate) {
+        st = mc_image_load(plate, &bgim, msg, sizeof msg);
+        if (!st && (bgim.w != im.w || bgim.h != im.h || bgim.channels - bgim.has_alpha != im.channels - im.has_alpha)) {
+            snprintf(msg, sizeof msg, "%s: the plate is %dx%d with %d colour channels, the image %dx%d with %d", plate,
+                     bgim.w, bgim.h, bgim.channels - bgim.has_alpha, im.w, im.h, im.channels - im.has_alpha);
+            st = MC_ERR_FORMAT;
+        }
+        if (st) {
+            fprintf(stderr, "morphcam contour: %s\n", msg);
+            mc_image_free(&im);
+            mc_image_free(&bgim);
+            return exit_for(st);
+        }
+    }
+    int nc = im.channels - im.has_alpha;
+    mc_plane ch[4], bg[4], al;
+    for (int c = 0; c < nc; c++) {
+        ch[c] = mc_image_plane(&im, c);
+        if (plate)
+            bg[c] = mc_image_plane(&bgim, c);
+    }
+    if (im.has_alpha)
+        al = mc_image_plane(&im, im.channels - 1);
+    mc_contour_result r;
+    st = mc_contour_find(ch, nc, im.has_alpha ? &al : NULL, plate ? bg : NULL, &cp, &r);
+    if (st) {
+        if (st == MC_ERR_NUMERIC)
+            fprintf(stderr, "morphcam contour: %s: no object found (the frame is blank or nothing in it differs from "
+                            "the backdrop)\n", img);
+        else
+            fprintf(stderr, "morphcam contour: %s: %s\n", img, mc_status_str(st));
+        mc_image_free(&im);
+        mc_image_free(&bgim);
+        return st == MC_ERR_NUMERIC ? EXIT_USAGE : EXIT_RUNTIME;
+    }
+    if (r.touches_border)
+        fprintf(stderr, "morphcam contour: %s: warning: the object touches the frame's edge; the contour follows the "
+                        "edge there\n", img);
+    char *text = NULL;
+    size_t tl = 0;
+    FILE *mf = open_memstream(&text, &tl);
+    if (mf) {
+        fprintf(mf, "x,y\n");
+        for (size_t i = 0; i < r.count; i++)
+            fprintf(mf, "%.3f,%.3f\n", r.xy[2 * i], r.xy[2 * i + 1]);
+        fclose(mf);
+        st = mc_io_write_atomic(out, text, tl, msg, sizeof msg);
+        free(text);
+    } else {
+        st = MC_ERR_NOMEM;
+    }
+    if (!st && overlay) {
+        const float *pl[3] = {ch[0].data, ch[nc >= 3 ? 1 : 0].data, ch[nc >= 3 ? 2 : 0].data};
+        mc_canvas *cv = mc_canvas_from_planes(pl, nc >= 3 ? 3 : 1, im.w, im.h, (size_t)im.w);
+        if (cv) {
+            int th = im.w > 1600 ? 3 : 2;
+            mc_canvas_polyline(cv, r.xy, r.count, 1, (mc_rgb){20, 230, 60}, th);
+            st = mc_canvas_save_png(cv, overlay, msg, sizeof msg);
+            mc_canvas_destroy(cv);
+        }
+    }
+    if (st) {
+        fprintf(stderr, "morphcam contour: %s\n", msg);
+        mc_contour_result_free(&r);
+        mc_image_free(&im);
+        mc_image_free(&bgim);
+        return EXIT_RUNTIME;
+    }
+    double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
+    for (size_t i = 0; i < r.count; i++) {
+        xmin = fmin(xmin, r.xy[2 * i]);
+        xmax = fmax(xmax, r.xy[2 * i]);
+        ymin = fmin(ymin, r.xy[2 * i + 1]);
+        ymax = fmax(ymax, r.xy[2 * i + 1]);
+    }
+    printf("%s: %zu points, box %.1f x %.1f px (height/length %.4f), object %s, snake %d steps%s; "
+           "%.1f ms prepare, %.1f ms GVF (%d V-cycles), %.1f ms snake, %.1f ms polish\n",
+           img, r.count, xmax - xmin, ymax - ymin, (ymax - ymin) / (xmax - xmin), r.from_alpha ? "from alpha" : "from colour",
+           r.snake.iterations, r.snake.converged ? "" : " (not converged)", r.ms_prepare, r.ms_gvf, r.gvf.cycles,
+           r.ms_snake, r.ms_polish);
+    printf("wrote %s%s%s\n", out, overlay ? " and " : "", overlay ? overlay : "");
+    mc_contour_result_free(&r);
+    mc_image_free(&im);
+    mc_image_free(&bgim);
+    return 0;
+}
 
 /* ---- gvf ---- */
 
@@ -672,6 +817,8 @@ int main(int argc, char **argv)
         return cmd_convert(argc - 1, argv + 1);
     if (!strcmp(c, "template"))
         return cmd_template(argc - 1, argv + 1);
+    if (!strcmp(c, "contour"))
+        return cmd_contour(argc - 1, argv + 1);
     if (!strcmp(c, "gvf"))
         return cmd_gvf(argc - 1, argv + 1);
     if (!strcmp(c, "demo"))

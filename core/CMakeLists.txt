@@ -19,6 +19,9 @@ set(MC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/template/analyze.c
   ${CMAKE_CURRENT_SOURCE_DIR}/contour/image.c
   ${CMAKE_CURRENT_SOURCE_DIR}/contour/gvf.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour/mask.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour/snake.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/contour/find.c
 )
 set(MC_CORE_SOURCES ${MC_CORE_SOURCES} PARENT_SCOPE)
 add_library(mc_core STATIC ${MC_CORE_SOURCES})

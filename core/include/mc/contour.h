@@ -70,6 +70,102 @@ size_t mc_gvf_scratch_size(int w, int h);
 mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_plane *u, mc_plane *v, float *scratch,
                       mc_gvf_stats *stats);
 
+/* ---- object mask and initial contour ---- */
+
+/** Otsu's threshold of values in [0, 1] (256 bins); NAN-free input. */
+float mc_otsu_threshold(const mc_plane *p);
+
+/** Keeps the largest 8-connected piece of a 0/1 mask and fills its holes, in place.
+ *  Returns the piece's pixel count (0: empty mask) through out_area. scratch: 2 * w * h
+ *  ints. Reports whether the piece touches the image border through out_touches. */
+mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches);
+
+/** Outer boundary of a 0/1 mask (one piece, holes filled) as a closed polygon through
+ *  pixel-edge midpoints... in pixel-centre coordinates (x right, y down), traced with
+ *  the object on the right in image coordinates (clockwise on screen, counter-
+ *  clockwise with y up). Writes at most cap points (2 doubles each); *count gets the
+ *  number needed. */
+mc_status mc_mask_trace(const unsigned char *mask, int w, int h, double *xy, size_t cap, size_t *count);
+
+/* ---- the GVF snake ---- */
+
+/** Snake parameters; zero fields take the defaults in brackets. */
+typedef struct mc_snake_params {
+    double alpha;        /* [0.1] elasticity */
+    double beta;         /* [0.05] rigidity; negative for none */
+    double step;         /* [1.0] time step tau of the semi-implicit update */
+    double force;        /* [0.8] weight of the (unit) GVF force, px per step */
+    double balloon;      /* [0] outward pressure, px per step (negative shrinks) */
+    double spacing_px;   /* [2.0] arc-length spacing kept by resampling */
+    int max_iterations;  /* [300] */
+    double tol_px;       /* [0.02] converged when the mean move per step stays below this */
+} mc_snake_params;
+
+typedef struct mc_snake_result {
+    int iterations;
+    int converged;     /* 0: stopped at max_iterations (a result, not an error) */
+    double mean_move;  /* of the last step, px */
+} mc_snake_result;
+
+/** Runs the snake (Kass, Witkin & Terzopoulos 1988) with the GVF external force (Xu &
+ *  Prince 1998) on the field (u, v): (I + tau A) x' = x + tau F(x), A the cyclic
+ *  pentadiagonal elasticity/rigidity matrix, solved in O(N) (banded LU plus a rank-4
+ *  correction for the wrap-around). The force is the field over the 99th percentile of
+ *  its magnitude, clipped to unit length, times `force`, tapered over the iterations
+ *  so the snake settles. The contour is
+ *  resampled to `spacing_px` every few steps. xy holds *count points (closed, x y in
+ *  pixel-centre coordinates of the field) and room for cap; the result replaces it. */
+mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_params *params, double *xy, size_t cap,
+                       size_t *count, mc_snake_result *result);
+
+/** Resamples a closed polygon to points `spacing` apart along its arc length (the
+ *  first point kept). Writes at most cap points to out; *count gets the number. */
+mc_status mc_polygon_resample(const double *xy, size_t n, double spacing, double *out, size_t cap, size_t *count);
+
+/** Subpixel polish: moves each point along its normal, within +-reach_px, to the
+ *  parabola-fitted maximum of the edge strength e (e.g. |grad I|^2 of the full-
+ *  resolution image), then smooths the offsets with a 5-point median so one noisy
+ *  pixel cannot pull a point away. Points with no clear maximum stay. */
+mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach_px);
+
+/* ---- the whole step: frame to contour ---- */
+
+/** Options of mc_contour_find; zero fields take the defaults in brackets. */
+typedef struct mc_contour_params {
+    int work_px;           /* [640] longest side of the working image for the mask, GVF, snake */
+    double sigma_px;       /* [1.5] Gaussian at working resolution */
+    double polish_sigma_px; /* [1.0] Gaussian of the full-resolution edge map for the polish */
+    double mu;             /* [0.2] GVF regularisation (noisier images: larger) */
+    double gvf_tol;        /* [1e-5] */
+    mc_snake_params snake;
+    double min_area_frac;  /* [0.005] smaller objects count as "no object" */
+    double spacing_px;     /* [1.0] output spacing, input pixels */
+} mc_contour_params;
+
+/** What mc_contour_find found. The contour is in input-image pixel coordinates (pixel
+ *  centres at integers, x right, y down), closed, first point not repeated. */
+typedef struct mc_contour_result {
+    double *xy;
+    size_t count;
+    int touches_border; /* the object reaches the frame's edge: the contour follows it */
+    int from_alpha;     /* the image's alpha channel gave the object */
+    mc_snake_result snake;
+    mc_gvf_stats gvf;
+    double area_frac;   /* object area / frame area */
+    double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
+} mc_contour_result;
+void mc_contour_result_free(mc_contour_result *r);
+
+/** From a frame (channel_count colour planes in [0, 1], w x h) to the object's closed
+ *  subpixel contour. The object is where alpha (may be NULL) exceeds 0.5; else where
+ *  the colour differs from the background plate (may be NULL: same channels, same
+ *  size) or, without one, from the median colour of the frame's border, by more than
+ *  Otsu's threshold; its largest piece with holes filled gives the snake's start.
+ *  Errors: MC_ERR_INVALID_ARG; MC_ERR_NUMERIC with no object (a blank frame, or no
+ *  piece larger than min_area_frac); MC_ERR_NOMEM. */
+mc_status mc_contour_find(const mc_plane *channels, int channel_count, const mc_plane *alpha,
+                          const mc_plane *background, const mc_contour_params *params, mc_contour_result *out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,439 @@
+/* The GVF snake: a closed active contour (Kass, Witkin & Terzopoulos 1988) driven by
+ * the gradient vector flow (Xu & Prince 1998), semi-implicit in time with an O(N)
+ * cyclic pentadiagonal solve; arc-length resampling; subpixel polish on the edge map.
+ * Depends on mc/contour.h and libm. */
+#include "mc/contour.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- cyclic pentadiagonal solver: banded LU of the non-cyclic part plus the
+ * Woodbury correction for the six wrap-around entries ---- */
+
+typedef struct penta {
+    size_t n;
+    double *band; /* n x 5, offsets -2..2, LU in place */
+    double *Z;    /* n x 4: B^-1 U */
+    double C[4][4], Kinv[4][4];
+} penta;
+
+static void band_solve(const penta *P, double *x)
+{
+    size_t n = P->n;
+    const double *B = P->band;
+    for (size_t i = 1; i < n; i++) { /* L: unit lower, multipliers at offsets -1, -2 */
+        x[i] -= B[5 * i + 1] * x[i - 1];
+        if (i >= 2)
+            x[i] -= B[5 * i + 0] * x[i - 2];
+    }
+    for (size_t k = n; k-- > 0;) {
+        double s = x[k];
+        if (k + 1 < n)
+            s -= B[5 * k + 3] * x[k + 1];
+        if (k + 2 < n)
+            s -= B[5 * k + 4] * x[k + 2];
+        x[k] = s / B[5 * k + 2];
+    }
+}
+
+static int invert4(double A[4][4], double R[4][4])
+{
+    double M[4][8];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 8; j++)
+            M[i][j] = j < 4 ? A[i][j] : (j - 4 == i);
+    for (int c = 0; c < 4; c++) {
+        int p = c;
+        for (int r = c + 1; r < 4; r++)
+            if (fabs(M[r][c]) > fabs(M[p][c]))
+                p = r;
+        if (fabs(M[p][c]) < 1e-300)
+            return 0;
+        for (int j = 0; j < 8; j++) {
+            double t = M[c][j];
+            M[c][j] = M[p][j];
+            M[p][j] = t;
+        }
+        double d = M[c][c];
+        for (int j = 0; j < 8; j++)
+            M[c][j] /= d;
+        for (int r = 0; r < 4; r++)
+            if (r != c) {
+                double f = M[r][c];
+                for (int j = 0; j < 8; j++)
+                    M[r][j] -= f * M[c][j];
+            }
+    }
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            R[i][j] = M[i][j + 4];
+    return 1;
+}
+
+/* (I + tau A) with A's row [beta, -alpha - 4 beta, 2 alpha + 6 beta, ...] */
+static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
+{
+    P->n = n;
+    P->band = malloc(5 * n * sizeof *P->band);
+    P->Z = malloc(4 * n * sizeof *P->Z);
+    if (!P->band || !P->Z)
+        return 0;
+    for (size_t i = 0; i < n; i++) {
+        double *r = P->band + 5 * i;
+        r[0] = i >= 2 ? d2 : 0;
+        r[1] = i >= 1 ? d1 : 0;
+        r[2] = d0;
+        r[3] = i + 1 < n ? d1 : 0;
+        r[4] = i + 2 < n ? d2 : 0;
+    }
+    double *B = P->band;
+    for (size_t k = 0; k < n; k++) {
+        double piv = B[5 * k + 2];
+        if (fabs(piv) < 1e-12)
+            return 0;
+        for (size_t i = k + 1; i <= k + 2 && i < n; i++) {
+            int o = (int)k - (int)i; /* -1 or -2 */
+            double l = B[5 * i + 2 + o] / piv;
+            B[5 * i + 2 + o] = l;
+            for (size_t j = k + 1; j <= k + 2 && j < n; j++)
+                B[5 * i + 2 + (int)j - (int)i] -= l * B[5 * k + 2 + (int)j - (int)k];
+        }
+    }
+    /* wrap-around entries on rows/columns 0, 1, n-2, n-1 */
+    memset(P->C, 0, sizeof P->C);
+    P->C[0][2] = d2; /* (0, n-2) */
+    P->C[0][3] = d1; /* (0, n-1) */
+    P->C[1][3] = d2; /* (1, n-1) */
+    P->C[2][0] = d2;
+    P->C[3][0] = d1;
+    P->C[3][1] = d2;
+    const size_t idx[4] = {0, 1, n - 2, n - 1};
+    double *col = malloc(n * sizeof *col);
+    if (!col)
+        return 0;
+    for (int c = 0; c < 4; c++) {
+        memset(col, 0, n * sizeof *col);
+        col[idx[c]] = 1;
+        band_solve(P, col);
+        for (size_t i = 0; i < n; i++)
+            P->Z[4 * i + c] = col[i];
+    }
+    free(col);
+    double K[4][4];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = i == j;
+            for (int k = 0; k < 4; k++)
+                s += P->C[i][k] * P->Z[4 * idx[k] + j];
+            K[i][j] = s;
+        }
+    return invert4(K, P->Kinv);
+}
+
+static void penta_solve(const penta *P, double *x)
+{
+    size_t n = P->n;
+    band_solve(P, x);
+    const size_t idx[4] = {0, 1, n - 2, n - 1};
+    double w[4], q[4];
+    for (int i = 0; i < 4; i++) {
+        w[i] = 0;
+        for (int k = 0; k < 4; k++)
+            w[i] += P->C[i][k] * x[idx[k]];
+    }
+    for (int i = 0; i < 4; i++) {
+        q[i] = 0;
+        for (int k = 0; k < 4; k++)
+            q[i] += P->Kinv[i][k] * w[k];
+    }
+    for (size_t i = 0; i < n; i++)
+        x[i] -= P->Z[4 * i] * q[0] + P->Z[4 * i + 1] * q[1] + P->Z[4 * i + 2] * q[2] + P->Z[4 * i + 3] * q[3];
+}
+
+static void penta_free(penta *P)
+{
+    free(P->band);
+    free(P->Z);
+    memset(P, 0, sizeof *P);
+}
+
+/* ---- helpers ---- */
+
+static float sample(const mc_plane *p, double x, double y)
+{
+    if (x < 0) x = 0;
+    if (y < 0) y = 0;
+    if (x > p->w - 1) x = p->w - 1;
+    if (y > p->h - 1) y = p->h - 1;
+    int x0 = (int)x, y0 = (int)y;
+    int x1 = x0 + 1 < p->w ? x0 + 1 : x0, y1 = y0 + 1 < p->h ? y0 + 1 : y0;
+    float tx = (float)(x - x0), ty = (float)(y - y0);
+    const float *r0 = p->data + (size_t)y0 * p->stride, *r1 = p->data + (size_t)y1 * p->stride;
+    float a = r0[x0] + tx * (r0[x1] - r0[x0]), b = r1[x0] + tx * (r1[x1] - r1[x0]);
+    return a + ty * (b - a);
+}
+
+mc_status mc_polygon_resample(const double *xy, size_t n, double spacing, double *out, size_t cap, size_t *count)
+{
+    if (!xy || n < 3 || !(spacing > 0) || !count)
+        return MC_ERR_INVALID_ARG;
+    double P = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = (i + 1) % n;
+        P += hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]);
+    }
+    size_t m = (size_t)floor(P / spacing + 0.5);
+    if (m < 8)
+        m = 8;
+    *count = m;
+    if (!out)
+        return MC_OK;
+    if (m > cap)
+        return MC_ERR_RANGE;
+    double step = P / (double)m, acc = 0;
+    size_t seg = 0;
+    double seg_len = hypot(xy[2] - xy[0], xy[3] - xy[1]);
+    for (size_t k = 0; k < m; k++) {
+        double target = k * step;
+        while (acc + seg_len < target && seg < n - 1) {
+            acc += seg_len;
+            seg++;
+            size_t j = (seg + 1) % n;
+            seg_len = hypot(xy[2 * j] - xy[2 * seg], xy[2 * j + 1] - xy[2 * seg + 1]);
+        }
+        size_t j = (seg + 1) % n;
+        double t = seg_len > 0 ? (target - acc) / seg_len : 0;
+        if (t > 1) t = 1;
+        out[2 * k] = xy[2 * seg] + t * (xy[2 * j] - xy[2 * seg]);
+        out[2 * k + 1] = xy[2 * seg + 1] + t * (xy[2 * j + 1] - xy[2 * seg + 1]);
+    }
+    return MC_OK;
+}
+
+static double signed_area(const double *xy, size_t n)
+{
+    double a = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = (i + 1) % n;
+        a += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    return 0.5 * a;
+}
+
+mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_params *prm, double *xy, size_t cap,
+                       size_t *count, mc_snake_result *res)
+{
+    if (!u || !v || !xy || !count || *count < 8 || u->w != v->w || u->h != v->h)
+        return MC_ERR_INVALID_ARG;
+    mc_snake_params p;
+    memset(&p, 0, sizeof p);
+    if (prm)
+        p = *prm;
+    if (p.alpha <= 0) p.alpha = 0.1;
+    if (p.beta == 0) p.beta = 0.05;
+    if (p.beta < 0) p.beta = 0;
+    if (p.step <= 0) p.step = 1.0;
+    if (p.force <= 0) p.force = 0.8;
+    if (p.spacing_px <= 0) p.spacing_px = 2.0;
+    if (p.max_iterations <= 0) p.max_iterations = 300;
+    if (p.tol_px <= 0) p.tol_px = 0.02;
+    size_t n = *count;
+    double *X = malloc(cap * sizeof *X), *Y = malloc(cap * sizeof *Y), *tmp = malloc(2 * cap * sizeof *tmp),
+           *prev = malloc(2 * cap * sizeof *prev);
+    if (!X || !Y || !tmp || !prev) {
+        free(X); free(Y); free(tmp); free(prev);
+        return MC_ERR_NOMEM;
+    }
+    mc_status st = mc_polygon_resample(xy, n, p.spacing_px, tmp, cap, &n);
+    if (st) {
+        free(X); free(Y); free(tmp); free(prev);
+        return st;
+    }
+    /* the force is the field scaled by a robust maximum of its magnitude (the 99th
+     * percentile), clipped to unit length: strong at edges, fading away from them, so a
+     * contour that starts near the boundary is held by it and not by distant edges */
+    double fscale;
+    {
+        enum { BINS = 1024 };
+        size_t hist[BINS] = {0}, tot = 0;
+        float mmax = 0;
+        for (int y = 0; y < u->h; y++)
+            for (int x = 0; x < u->w; x++) {
+                float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
+                float m = sqrtf(a * a + b * b);
+                if (m > mmax)
+                    mmax = m;
+            }
+        for (int y = 0; y < u->h && mmax > 0; y++)
+            for (int x = 0; x < u->w; x++) {
+                float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
+                int k = (int)(sqrtf(a * a + b * b) / mmax * (BINS - 1));
+                hist[k]++;
+                tot++;
+            }
+        size_t acc = 0;
+        int k = 0;
+        for (; k < BINS && acc < 0.99 * tot; k++)
+            acc += hist[k];
+        double p99 = mmax * (double)k / (BINS - 1);
+        fscale = p99 > 0 ? 1.0 / p99 : 0;
+    }
+    double tau = p.step;
+    double d0 = 1 + tau * (2 * p.alpha + 6 * p.beta), d1 = -tau * (p.alpha + 4 * p.beta), d2 = tau * p.beta;
+    penta P;
+    memset(&P, 0, sizeof P);
+    int it = 0, converged = 0;
+    double mean = 0;
+    while (it < p.max_iterations && !converged) {
+        /* a block of 10 steps on a fixed sampling, then the net move and a resample */
+        for (size_t i = 0; i < n; i++) {
+            X[i] = tmp[2 * i];
+            Y[i] = tmp[2 * i + 1];
+        }
+        memcpy(prev, tmp, 2 * n * sizeof *tmp);
+        penta_free(&P);
+        if (!penta_factor(&P, n, d0, d1, d2)) {
+            st = MC_ERR_NUMERIC;
+            break;
+        }
+        double orient = signed_area(tmp, n) > 0 ? 1 : -1;
+        for (int k = 0; k < 10 && it < p.max_iterations; k++, it++) {
+            double taper = 1.0 - 0.85 * (double)it / p.max_iterations;
+            for (size_t i = 0; i < n; i++) {
+                double fu = sample(u, X[i], Y[i]) * fscale, fv = sample(v, X[i], Y[i]) * fscale;
+                double m = sqrt(fu * fu + fv * fv);
+                if (m > 1) {
+                    fu /= m;
+                    fv /= m;
+                }
+                double fx = p.force * taper * fu, fy = p.force * taper * fv;
+                if (p.balloon != 0) {
+                    size_t a = (i + n - 1) % n, b = (i + 1) % n;
+                    double tx = X[b] - X[a], ty = Y[b] - Y[a], tl = hypot(tx, ty) + 1e-12;
+                    fx += p.balloon * orient * ty / tl; /* outward for either orientation */
+                    fy -= p.balloon * orient * tx / tl;
+                }
+                X[i] += tau * fx;
+                Y[i] += tau * fy;
+            }
+            penta_solve(&P, X);
+            penta_solve(&P, Y);
+            for (size_t i = 0; i < n; i++) { /* stay inside the field */
+                if (X[i] < 0) X[i] = 0;
+                if (Y[i] < 0) Y[i] = 0;
+                if (X[i] > u->w - 1) X[i] = u->w - 1;
+                if (Y[i] > u->h - 1) Y[i] = u->h - 1;
+            }
+        }
+        double sum = 0;
+        for (size_t i = 0; i < n; i++)
+            sum += hypot(X[i] - prev[2 * i], Y[i] - prev[2 * i + 1]);
+        mean = sum / n / 10;
+        if (mean < p.tol_px)
+            converged = 1;
+        for (size_t i = 0; i < n; i++) {
+            prev[2 * i] = X[i];
+            prev[2 * i + 1] = Y[i];
+        }
+        st = mc_polygon_resample(prev, n, p.spacing_px, tmp, cap, &n);
+        if (st)
+            break;
+    }
+    penta_free(&P);
+    if (!st) {
+        if (n > cap)
+            st = MC_ERR_RANGE;
+        else {
+            memcpy(xy, tmp, 2 * n * sizeof *tmp);
+            *count = n;
+        }
+    }
+    if (res) {
+        res->iterations = it;
+        res->converged = converged;
+        res->mean_move = mean;
+    }
+    free(X); free(Y); free(tmp); free(prev);
+    return st;
+}
+
+mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach)
+{
+    if (!e || !xy || n < 5 || !(reach > 0))
+        return MC_ERR_INVALID_ARG;
+    double *off = malloc(n * sizeof *off), *med = malloc(n * sizeof *med);
+    unsigned char *ok = malloc(n);
+    if (!off || !med || !ok) {
+        free(off); free(med); free(ok);
+        return MC_ERR_NOMEM;
+    }
+    const double step = 0.25;
+    int ns = (int)(reach / step);
+    for (size_t i = 0; i < n; i++) {
+        size_t a = (i + n - 1) % n, b = (i + 1) % n;
+        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
+        off[i] = 0;
+        ok[i] = 0;
+        if (tl <= 0)
+            continue;
+        double nx = ty / tl, ny = -tx / tl;
+        double best = -1, mean = 0;
+        int bk = 0;
+        float prof[257];
+        for (int k = -ns; k <= ns && k + ns < 257; k++) {
+            float s = sample(e, xy[2 * i] + k * step * nx, xy[2 * i + 1] + k * step * ny);
+            prof[k + ns] = s;
+            mean += s;
+            if (s > best) {
+                best = s;
+                bk = k;
+            }
+        }
+        mean /= 2 * ns + 1;
+        if (bk == -ns || bk == ns || !(best > 1.5 * mean) || best <= 0)
+            continue;
+        double l = prof[bk + ns - 1], c = prof[bk + ns], r = prof[bk + ns + 1];
+        double den = l - 2 * c + r, t = den < 0 ? 0.5 * (l - r) / den : 0;
+        if (t > 0.5) t = 0.5;
+        if (t < -0.5) t = -0.5;
+        off[i] = (bk + t) * step;
+        ok[i] = 1;
+    }
+    /* a 5-point median of the offsets: one noisy pixel cannot pull a point away */
+    for (size_t i = 0; i < n; i++) {
+        double w[5];
+        int m = 0;
+        for (int d = -2; d <= 2; d++) {
+            size_t j = (i + n + (size_t)(d + (int)n)) % n;
+            if (ok[j])
+                w[m++] = off[j];
+        }
+        if (!ok[i] || m < 3) {
+            med[i] = 0;
+            continue;
+        }
+        for (int a = 1; a < m; a++)
+            for (int b = a; b > 0 && w[b - 1] > w[b]; b--) {
+                double t = w[b];
+                w[b] = w[b - 1];
+                w[b - 1] = t;
+            }
+        med[i] = w[m / 2];
+    }
+    double *nxy = malloc(2 * n * sizeof *nxy);
+    if (!nxy) {
+        free(off); free(med); free(ok);
+        return MC_ERR_NOMEM;
+    }
+    for (size_t i = 0; i < n; i++) {
+        size_t a = (i + n - 1) % n, b = (i + 1) % n;
+        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
+        double nx = tl > 0 ? ty / tl : 0, ny = tl > 0 ? -tx / tl : 0;
+        nxy[2 * i] = xy[2 * i] + med[i] * nx;
+        nxy[2 * i + 1] = xy[2 * i + 1] + med[i] * ny;
+    }
+    memcpy(xy, nxy, 2 * n * sizeof *nxy);
+    free(nxy); free(off); free(med); free(ok);
+    return MC_OK;
+}
