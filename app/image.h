@@ -25,6 +25,13 @@ void mc_image_free(mc_image *im);
 /** Plane c of the image as an mc_plane view. */
 mc_plane mc_image_plane(const mc_image *im, int c);
 
+/** JPEG-encodes three planes (R, G, B in [0, 1]) at quality 1..100 and decodes them
+ *  back in place: a frame as a camera or a photo file would deliver it. */
+mc_status mc_planes_jpeg_roundtrip(mc_plane *rgb, int quality);
+
+/** Writes three planes (R, G, B in [0, 1]) as an 8-bit PNG, atomically. */
+mc_status mc_planes_write_png(const char *path, const mc_plane *rgb, char *msg, size_t cap);
+
 /** Writes planes (1 or 3) as a Portable Float Map: "Pf" (gray) or "PF" (colour, the
  *  planes as R, G, B), little-endian, rows bottom to top as the format says. */
 mc_status mc_pfm_write(const char *path, const mc_plane *planes, int count, char *msg, size_t cap);

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 #include <utility>
 
 #include "io.h"
@@ -166,4 +167,61 @@ extern "C" mc_status mc_pfm_read(const char *path, mc_plane *out, char *msg, siz
         }
     std::free(b);
     return MC_OK;
+}
+
+namespace {
+cv::Mat to_bgr8(const mc_plane *rgb)
+{
+    cv::Mat m(rgb[0].h, rgb[0].w, CV_8UC3);
+    for (int y = 0; y < m.rows; y++) {
+        unsigned char *row = m.ptr<unsigned char>(y);
+        for (int x = 0; x < m.cols; x++)
+            for (int k = 0; k < 3; k++) {
+                float v = rgb[2 - k].data[(size_t)y * rgb[2 - k].stride + x];
+                row[3 * x + k] = (unsigned char)std::lround(255 * (v < 0 ? 0 : v > 1 ? 1 : v));
+            }
+    }
+    return m;
+}
+} // namespace
+
+extern "C" mc_status mc_planes_jpeg_roundtrip(mc_plane *rgb, int quality)
+{
+    if (!rgb || quality < 1 || quality > 100)
+        return MC_ERR_INVALID_ARG;
+    try {
+        cv::Mat m = to_bgr8(rgb);
+        std::vector<unsigned char> buf;
+        std::vector<int> prm = {cv::IMWRITE_JPEG_QUALITY, quality};
+        if (!cv::imencode(".jpg", m, buf, prm))
+            return MC_ERR_IO;
+        cv::Mat d = cv::imdecode(buf, cv::IMREAD_COLOR);
+        if (d.empty())
+            return MC_ERR_IO;
+        for (int y = 0; y < d.rows; y++) {
+            const unsigned char *row = d.ptr<unsigned char>(y);
+            for (int x = 0; x < d.cols; x++)
+                for (int k = 0; k < 3; k++)
+                    rgb[2 - k].data[(size_t)y * rgb[2 - k].stride + x] = row[3 * x + k] / 255.0f;
+        }
+        return MC_OK;
+    } catch (...) {
+        return MC_ERR_IO;
+    }
+}
+
+extern "C" mc_status mc_planes_write_png(const char *path, const mc_plane *rgb, char *msg, size_t cap)
+{
+    try {
+        cv::Mat m = to_bgr8(rgb);
+        std::vector<unsigned char> buf;
+        if (!cv::imencode(".png", m, buf)) {
+            std::snprintf(msg, cap, "%s: PNG encoding failed", path);
+            return MC_ERR_IO;
+        }
+        return mc_io_write_atomic(path, buf.data(), buf.size(), msg, cap);
+    } catch (...) {
+        std::snprintf(msg, cap, "%s: PNG encoding failed", path);
+        return MC_ERR_IO;
+    }
 }

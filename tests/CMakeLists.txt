@@ -25,6 +25,8 @@ mc_test(test_templates golden core/mesh/test_templates.c)
 mc_test(test_gltf golden app/test_gltf.c)
 mc_test(test_template golden core/template/test_template.c)
 mc_test(test_gvf golden core/contour/test_gvf.c)
+mc_test(test_contour golden core/contour/test_contour.c)
+target_include_directories(test_contour PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Truncation and corruption loop against a copy of core built with AddressSanitizer
 # and UBSan, whatever the main build type.

@@ -91,43 +91,122 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
             mask[i] = D.data[i] > 0.5f;
         out->from_alpha = 1;
     } else {
-        float model[4];
-        if (!bg) {
-            /* the border's median colour: a backdrop fills the frame's edge */
-            int bw = w / 30 > 1 ? w / 30 : 1;
-            size_t cnt = 0;
-            float *vals = scratch;
+        /* the backdrop without a plate: per channel a quadratic surface in (x, y) fitted
+         * by least squares to the frame's border band, which takes a gradient and a
+         * vignette; the border's residuals give the noise the threshold must clear */
+        double coef[4][6];
+        int bw = w / 25 > 2 ? w / 25 : 2;
+        unsigned char *use = (unsigned char *)iscratch; /* border pixels kept by the robust fit */
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                use[(size_t)y * w + x] = x < bw || y < bw || x >= w - bw || y >= h - bw;
+        for (int round = 0; round < 3 && !bg; round++) {
             for (int c = 0; c < nc; c++) {
-                cnt = 0;
+                double M[6][7] = {{0}};
                 for (int y = 0; y < h; y++)
-                    for (int x = 0; x < w; x++)
-                        if (x < bw || y < bw || x >= w - bw || y >= h - bw)
-                            vals[cnt++] = wc[c].data[(size_t)y * w + x];
-                qsort(vals, cnt, sizeof *vals, cmp_float);
-                model[c] = vals[cnt / 2];
+                    for (int x = 0; x < w; x++) {
+                        if (!use[(size_t)y * w + x])
+                            continue;
+                        double X = (double)x / w - 0.5, Y = (double)y / h - 0.5;
+                        double b[6] = {1, X, Y, X * X, X * Y, Y * Y};
+                        double val = wc[c].data[(size_t)y * w + x];
+                        for (int i = 0; i < 6; i++) {
+                            for (int j = 0; j < 6; j++)
+                                M[i][j] += b[i] * b[j];
+                            M[i][6] += b[i] * val;
+                        }
+                    }
+                for (int col = 0; col < 6; col++) { /* Gauss-Jordan, partial pivoting */
+                    int piv = col;
+                    for (int r = col + 1; r < 6; r++)
+                        if (fabs(M[r][col]) > fabs(M[piv][col]))
+                            piv = r;
+                    for (int j = 0; j < 7; j++) {
+                        double t = M[col][j];
+                        M[col][j] = M[piv][j];
+                        M[piv][j] = t;
+                    }
+                    double d = M[col][col];
+                    if (fabs(d) < 1e-12)
+                        d = 1e-12;
+                    for (int j = 0; j < 7; j++)
+                        M[col][j] /= d;
+                    for (int r = 0; r < 6; r++)
+                        if (r != col) {
+                            double fct = M[r][col];
+                            for (int j = 0; j < 7; j++)
+                                M[r][j] -= fct * M[col][j];
+                        }
+                }
+                for (int i = 0; i < 6; i++)
+                    coef[c][i] = M[i][6];
             }
+            /* drop border pixels far from the fit (an object reaching the border) */
+            size_t cnt = 0;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++) {
+                    size_t i = (size_t)y * w + x;
+                    if (!(x < bw || y < bw || x >= w - bw || y >= h - bw))
+                        continue;
+                    double X = (double)x / w - 0.5, Y = (double)y / h - 0.5, d2 = 0;
+                    for (int c = 0; c < nc; c++) {
+                        double m = coef[c][0] + coef[c][1] * X + coef[c][2] * Y + coef[c][3] * X * X +
+                                   coef[c][4] * X * Y + coef[c][5] * Y * Y;
+                        d2 += (wc[c].data[i] - m) * (wc[c].data[i] - m);
+                    }
+                    scratch[cnt++] = (float)sqrt(d2);
+                    D.data[i] = (float)sqrt(d2);
+                }
+            qsort(scratch, cnt, sizeof *scratch, cmp_float);
+            float med = scratch[cnt / 2], cut = 3 * med > 0.02f ? 3 * med : 0.02f;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++)
+                    if (x < bw || y < bw || x >= w - bw || y >= h - bw)
+                        use[(size_t)y * w + x] = D.data[(size_t)y * w + x] <= cut;
         }
         float dmax = 0;
-        for (size_t i = 0; i < n; i++) {
-            float d2 = 0;
-            for (int c = 0; c < nc; c++) {
-                float d = wc[c].data[i] - (bg ? wb[c].data[i] : model[c]);
-                d2 += d * d;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                size_t i = (size_t)y * w + x;
+                double X = (double)x / w - 0.5, Y = (double)y / h - 0.5;
+                float d2 = 0;
+                for (int c = 0; c < nc; c++) {
+                    double m = bg ? wb[c].data[i]
+                                  : coef[c][0] + coef[c][1] * X + coef[c][2] * Y + coef[c][3] * X * X +
+                                        coef[c][4] * X * Y + coef[c][5] * Y * Y;
+                    float d = wc[c].data[i] - (float)m;
+                    d2 += d * d;
+                }
+                D.data[i] = sqrtf(d2);
+                if (D.data[i] > dmax)
+                    dmax = D.data[i];
             }
-            D.data[i] = sqrtf(d2);
-            if (D.data[i] > dmax)
-                dmax = D.data[i];
-        }
         if (dmax < 0.03f) { /* nothing differs from the backdrop by 3 % */
             st = MC_ERR_NUMERIC;
             goto done;
         }
-        for (size_t i = 0; i < n; i++)
-            D.data[i] /= dmax;
         mc_plane_gaussian(&D, 1.0, scratch);
-        float t = mc_otsu_threshold(&D);
+        /* the border's residual level: the median over the border pixels the fit kept,
+         * doubled (about the 90th percentile of a half-normal) */
+        size_t cnt = 0;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                if ((x < bw || y < bw || x >= w - bw || y >= h - bw) && (bg || use[(size_t)y * w + x]))
+                    scratch[cnt++] = D.data[(size_t)y * w + x];
+        float noise = 0;
+        if (cnt) {
+            qsort(scratch, cnt, sizeof *scratch, cmp_float);
+            noise = 2 * scratch[cnt / 2];
+        }
         for (size_t i = 0; i < n; i++)
-            mask[i] = D.data[i] > t;
+            scratch[i] = D.data[i] / dmax;
+        mc_plane Dn = {w, h, (size_t)w, scratch};
+        float t = mc_otsu_threshold(&Dn) * dmax;
+        float thr = 0.5f * t; /* a light roof over a dark sill must not be split off */
+        if (thr < 3 * noise + 0.02f)
+            thr = 3 * noise + 0.02f;
+        for (size_t i = 0; i < n; i++)
+            mask[i] = D.data[i] > thr;
     }
     size_t area = 0;
     mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border);
@@ -198,10 +277,10 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
             goto done;
         }
         mc_polygon_resample(poly, np, p.spacing_px, res, nr + 8, &nr);
-        double reach = 1.5 * (sx > sy ? sx : sy) + 1.5;
-        mc_contour_polish(&E, res, nr, reach);
-        /* a second, shorter pass after the points have moved */
-        mc_contour_polish(&E, res, nr, 1.5);
+        /* passes of shrinking reach: points can walk into a corner the snake rounded */
+        double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
+        for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
+            mc_contour_polish(&E, res, nr, reach);
         out->xy = res;
         out->count = nr;
         res = NULL;

@@ -230,8 +230,8 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     memset(&p, 0, sizeof p);
     if (prm)
         p = *prm;
-    if (p.alpha <= 0) p.alpha = 0.1;
-    if (p.beta == 0) p.beta = 0.05;
+    if (p.alpha <= 0) p.alpha = 0.03;
+    if (p.beta == 0) p.beta = 0.01;
     if (p.beta < 0) p.beta = 0;
     if (p.step <= 0) p.step = 1.0;
     if (p.force <= 0) p.force = 0.8;

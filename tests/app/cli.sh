@@ -91,6 +91,24 @@ printf '*KEYWORD\n*NODE\n1,0,0,0\n2,1,1,1\n3,2,2,2\n*END\n' >line.k
 expect_exit 2 "no extent in two directions" "$M" template inspect line.k -o insp_line
 expect_exit 2 "unknown view" "$M" template inspect sedan.k --view oblique -o x
 
+# image to contour on the project's own sample render; gvf fields; bad images
+SAMPLE="$TOOLS/../data/samples/sedan_side.png"
+check "contour of the sample render" "$M" contour "$SAMPLE" -o sample.csv --overlay sample_overlay.png
+check "contour.csv has the x,y header and a point per pixel" sh -c 'head -1 sample.csv | grep -qx "x,y" && [ $(wc -l <sample.csv) -gt 2000 ]'
+check "overlay written" [ -s sample_overlay.png ]
+check "gvf (fast)" "$M" gvf "$SAMPLE" -o field.pfm --edge-out edge.pfm
+check "gvf PFM is 3 channels of floats" node -e '
+  const b = require("fs").readFileSync("field.pfm"); const h = b.toString("latin1", 0, 40).split("\n");
+  const [w, hh] = h[1].split(" ").map(Number); const off = h[0].length + h[1].length + h[2].length + 3;
+  if (h[0] !== "PF" || b.length !== off + 12 * w * hh) process.exit(1);'
+check "gvf --edge with the reference scheme" "$M" gvf --edge edge.pfm --scheme reference --iterations 20 -o field_ref.pfm
+node -e 'const fs=require("fs"); const w=64,h=48, hdr=Buffer.from(`P6\n${w} ${h}\n255\n`); const px=Buffer.alloc(w*h*3, 200); fs.writeFileSync("blank.ppm", Buffer.concat([hdr, px]));'
+expect_exit 2 "no object found" "$M" contour blank.ppm -o blank.csv
+check "nothing written for a blank frame" [ ! -e blank.csv ]
+head -c 2000 /dev/urandom >noise.png
+expect_exit 2 "noise.png" "$M" contour noise.png -o n.csv
+expect_exit 2 "not a Portable Float Map" "$M" gvf --edge noise.png -o x.pfm
+
 # bad input: exit 2, file (and line) named, nothing written
 expect_exit 2 "missing.k" "$M" info missing.k
 : >empty.k

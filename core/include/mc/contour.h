@@ -91,8 +91,8 @@ mc_status mc_mask_trace(const unsigned char *mask, int w, int h, double *xy, siz
 
 /** Snake parameters; zero fields take the defaults in brackets. */
 typedef struct mc_snake_params {
-    double alpha;        /* [0.1] elasticity */
-    double beta;         /* [0.05] rigidity; negative for none */
+    double alpha;        /* [0.03] elasticity */
+    double beta;         /* [0.01] rigidity; negative for none */
     double step;         /* [1.0] time step tau of the semi-implicit update */
     double force;        /* [0.8] weight of the (unit) GVF force, px per step */
     double balloon;      /* [0] outward pressure, px per step (negative shrinks) */

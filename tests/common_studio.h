@@ -1,0 +1,338 @@
+/* A studio-photograph generator with exact ground truth, for the contour tests and
+ * bench: a car body profile (sedan, hatchback, SUV, coupe) with its wheels, on a
+ * backdrop with a vertical gradient and vignette, a soft shadow under the body, the
+ * body shaded with a specular band, then blur, noise and JPEG. The truth is the
+ * boundary of the union of the body polygon and the tyre discs, sampled every 0.1 px.
+ * Header-only; depends on mc/contour.h and the app's image.h (JPEG). */
+#ifndef MC_TEST_STUDIO_H
+#define MC_TEST_STUDIO_H
+
+#include <math.h>
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#include <stdlib.h>
+#include <string.h>
+
+#include "image.h"
+#include "mc/contour.h"
+
+typedef struct studio {
+    int w, h;
+    int style;  /* 0 sedan, 1 hatchback, 2 SUV, 3 coupe */
+    int colour; /* 0 clay, 1 grey (differs from the backdrop in luminance only), 2 dark */
+    unsigned seed;
+    int shadow, specular, jpeg_quality; /* jpeg_quality 0: no JPEG */
+    double noise, blur_px;
+} studio;
+
+typedef struct studio_frame {
+    double arch_r;       /* wheel-well radius, image px */
+    float *rgb;      /* 3 planes of w x h */
+    double *truth;   /* boundary samples, x y, image pixel coordinates */
+    size_t truth_n;
+    double *body;    /* the body polygon in image coordinates */
+    size_t body_n;
+    double wheel[2][3]; /* centre x, y, tyre radius, image px */
+} studio_frame;
+
+static inline double studio_rand(unsigned *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return (*s >> 8) / 16777216.0;
+}
+
+static inline size_t studio_body(const studio *p, unsigned *seed, double *out, double wheel[2][3], double *ground,
+                                 double *scale, double *x0)
+{
+    static const double top[4][10][2] = {
+        {{60, 250}, {0, 480}, {80, 760}, {1550, 950}, {2250, 1420}, {3150, 1410}, {3950, 1060}, {4680, 1020}, {4640, 320}, {-1, -1}},
+        {{50, 260}, {0, 500}, {90, 780}, {1350, 960}, {2000, 1480}, {3500, 1450}, {4150, 1050}, {4180, 350}, {-1, -1}},
+        {{40, 350}, {0, 600}, {100, 950}, {1500, 1120}, {2100, 1780}, {4300, 1760}, {4780, 1300}, {4760, 400}, {-1, -1}},
+        {{60, 230}, {0, 420}, {100, 680}, {1700, 860}, {2400, 1300}, {3100, 1280}, {4300, 900}, {4480, 880}, {4450, 300}, {-1, -1}}};
+    static const double Ls[4] = {4700, 4200, 4800, 4500}, wx[4][2] = {{950, 3750}, {850, 3400}, {1000, 3900}, {980, 3600}};
+    static const double rt[4] = {330, 320, 380, 320}, ra[4] = {360, 350, 410, 345}, sill[4] = {240, 250, 380, 220};
+    int st = p->style & 3;
+    double L = Ls[st];
+    *scale = 0.78 * p->w / L;
+    *x0 = 0.11 * p->w + 0.02 * p->w * studio_rand(seed);
+    *ground = 0.80 * p->h;
+    /* jittered top line, smoothed by Chaikin corner cutting (ends kept) */
+    double a[64][2], b[128][2];
+    int n = 0;
+    for (int i = 0; top[st][i][0] >= 0; i++, n++) {
+        a[n][0] = top[st][i][0] + (i > 0 && top[st][i + 1][0] >= 0 ? 60 * (studio_rand(seed) - 0.5) : 0);
+        a[n][1] = top[st][i][1] * (1 + 0.04 * (studio_rand(seed) - 0.5));
+    }
+    for (int it = 0; it < 3; it++) {
+        int m = 0;
+        b[m][0] = a[0][0];
+        b[m][1] = a[0][1];
+        m++;
+        for (int i = 0; i + 1 < n; i++) {
+            b[m][0] = 0.75 * a[i][0] + 0.25 * a[i + 1][0];
+            b[m][1] = 0.75 * a[i][1] + 0.25 * a[i + 1][1];
+            m++;
+            b[m][0] = 0.25 * a[i][0] + 0.75 * a[i + 1][0];
+            b[m][1] = 0.25 * a[i][1] + 0.75 * a[i + 1][1];
+            m++;
+        }
+        b[m][0] = a[n - 1][0];
+        b[m][1] = a[n - 1][1];
+        m++;
+        if (m > 64)
+            m = 64; /* never for these lists */
+        memcpy(a, b, sizeof(double) * 2 * (size_t)m);
+        n = m;
+    }
+    size_t k = 0;
+    for (int i = 0; i < n; i++, k++) {
+        out[2 * k] = *x0 + *scale * a[i][0];
+        out[2 * k + 1] = *ground - *scale * a[i][1];
+    }
+    /* bottom, rear to front: a straight sill; the arches are dark wheel wells drawn over
+     * it (inside the silhouette, as the wheel well of a real car is) */
+    for (int wi = 1; wi >= 0; wi--) {
+        double xc = wx[st][wi], zc = rt[st];
+        wheel[wi][0] = *x0 + *scale * xc;
+        wheel[wi][1] = *ground - *scale * zc;
+        wheel[wi][2] = *scale * rt[st];
+    }
+    out[2 * k] = *x0 + *scale * (wx[st][1] + ra[st] + 200);
+    out[2 * k + 1] = *ground - *scale * sill[st];
+    k++;
+    out[2 * k] = *x0 + *scale * (wx[st][0] - ra[st] - 150);
+    out[2 * k + 1] = *ground - *scale * sill[st];
+    k++;
+    (void)ra;
+    return k;
+}
+
+static inline int studio_inside(const double *poly, size_t n, double x, double y)
+{
+    int in = 0;
+    for (size_t i = 0, j = n - 1; i < n; j = i++) {
+        double xi = poly[2 * i], yi = poly[2 * i + 1], xj = poly[2 * j], yj = poly[2 * j + 1];
+        if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi)
+            in = !in;
+    }
+    return in;
+}
+
+static inline void studio_free(studio_frame *f)
+{
+    free(f->rgb);
+    free(f->truth);
+    free(f->body);
+    memset(f, 0, sizeof *f);
+}
+
+static inline int studio_render(const studio *p, studio_frame *f)
+{
+    memset(f, 0, sizeof *f);
+    unsigned seed = p->seed * 2654435761u + 17;
+    int W = p->w, H = p->h;
+    f->body = malloc(sizeof(double) * 2 * 512);
+    double ground, scale, x0;
+    f->body_n = studio_body(p, &seed, f->body, f->wheel, &ground, &scale, &x0);
+    f->arch_r = f->wheel[0][2] * 1.09;
+    f->rgb = malloc(sizeof(float) * 3 * (size_t)W * H);
+    if (!f->body || !f->rgb)
+        return 0;
+    static const float colours[3][3] = {{0.80f, 0.46f, 0.22f}, {0.50f, 0.50f, 0.52f}, {0.10f, 0.10f, 0.12f}};
+    float body_c[3];
+    for (int k = 0; k < 3; k++)
+        body_c[k] = colours[p->colour % 3][k] * (float)(0.92 + 0.16 * studio_rand(&seed));
+    double bmin = 1e30, bmax = -1e30, xl = 1e30, xr = -1e30;
+    for (size_t i = 0; i < f->body_n; i++) {
+        bmin = fmin(bmin, f->body[2 * i + 1]);
+        bmax = fmax(bmax, f->body[2 * i + 1]);
+        xl = fmin(xl, f->body[2 * i]);
+        xr = fmax(xr, f->body[2 * i]);
+    }
+    double band_y = bmin + (0.30 + 0.15 * studio_rand(&seed)) * (bmax - bmin);
+    const int S = 4;
+    float *R = f->rgb, *G = R + (size_t)W * H, *B = G + (size_t)W * H;
+    double xs[256];
+    for (int y = 0; y < H; y++) {
+        for (int x = 0; x < W; x++) {
+            R[(size_t)y * W + x] = G[(size_t)y * W + x] = B[(size_t)y * W + x] = 0;
+        }
+        for (int sy = 0; sy < S; sy++) {
+            double yy = y - 0.5 + (sy + 0.5) / S;
+            /* body polygon crossings on this subsample row */
+            int nx = 0;
+            for (size_t i = 0, j = f->body_n - 1; i < f->body_n && nx < 256; j = i++) {
+                double yi = f->body[2 * i + 1], yj = f->body[2 * j + 1];
+                if ((yi > yy) != (yj > yy))
+                    xs[nx++] = f->body[2 * j] + (f->body[2 * i] - f->body[2 * j]) * (yy - yj) / (yi - yj);
+            }
+            for (int a = 1; a < nx; a++)
+                for (int b = a; b > 0 && xs[b - 1] > xs[b]; b--) {
+                    double t = xs[b];
+                    xs[b] = xs[b - 1];
+                    xs[b - 1] = t;
+                }
+            for (int x = 0; x < W; x++)
+                for (int sx = 0; sx < S; sx++) {
+                    double xx = x - 0.5 + (sx + 0.5) / S;
+                    float c[3];
+                    int mat = 0;
+                    for (int wi = 0; wi < 2; wi++) {
+                        double dx = xx - f->wheel[wi][0], dy = yy - f->wheel[wi][1], r = f->wheel[wi][2];
+                        double d2 = dx * dx + dy * dy;
+                        if (d2 < r * r)
+                            mat = d2 < 0.36 * r * r ? 3 : 2;
+                    }
+                    if (!mat) {
+                        int in = 0;
+                        for (int q = 0; q < nx; q++)
+                            if (xs[q] <= xx)
+                                in = !in;
+                        mat = in;
+                        for (int wi = 0; wi < 2 && in; wi++) /* the dark wheel well */
+                            if (hypot(xx - f->wheel[wi][0], yy - f->wheel[wi][1]) < f->arch_r)
+                                mat = 4;
+                    }
+                    if (mat == 0) { /* backdrop: gradient, vignette, shadow */
+                        double u = xx / W - 0.5, v = yy / H - 0.5;
+                        double base = 0.90 - 0.12 * (yy / H);
+                        double vig = 1 - 0.35 * (u * u + v * v);
+                        double sh = 1;
+                        if (p->shadow) {
+                            double cx = 0.5 * (xl + xr), sx2 = 0.55 * (xr - xl), syy = 0.025 * W;
+                            double e = ((xx - cx) / sx2) * ((xx - cx) / sx2) + ((yy - ground) / syy) * ((yy - ground) / syy);
+                            sh = 1 - 0.55 * exp(-e);
+                        }
+                        float g = (float)(base * vig * sh);
+                        c[0] = g;
+                        c[1] = g;
+                        c[2] = g * 1.01f;
+                    } else if (mat == 1) {
+                        double shade = 0.75 + 0.35 * (1 - (yy - bmin) / (bmax - bmin + 1));
+                        double spec = p->specular ? 0.30 * exp(-((yy - band_y) / (0.012 * H)) * ((yy - band_y) / (0.012 * H))) : 0;
+                        for (int k = 0; k < 3; k++)
+                            c[k] = (float)(body_c[k] * shade + spec);
+                    } else if (mat == 2) {
+                        c[0] = c[1] = c[2] = 0.06f;
+                    } else if (mat == 4) {
+                        c[0] = c[1] = c[2] = 0.03f;
+                    } else {
+                        c[0] = c[1] = c[2] = 0.55f;
+                    }
+                    size_t o = (size_t)y * W + x;
+                    R[o] += c[0] / (S * S);
+                    G[o] += c[1] / (S * S);
+                    B[o] += c[2] / (S * S);
+                }
+        }
+    }
+    mc_plane pl[3] = {{W, H, (size_t)W, R}, {W, H, (size_t)W, G}, {W, H, (size_t)W, B}};
+    float *scratch = malloc(sizeof(float) * (size_t)W * H);
+    if (!scratch)
+        return 0;
+    for (int k = 0; k < 3; k++) {
+        mc_plane_gaussian(&pl[k], p->blur_px, scratch);
+        for (size_t i = 0; i < (size_t)W * H; i++) { /* Gaussian noise, Box-Muller */
+            double u1 = studio_rand(&seed) + 1e-12, u2 = studio_rand(&seed);
+            pl[k].data[i] += (float)(p->noise * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2));
+            if (pl[k].data[i] < 0) pl[k].data[i] = 0;
+            if (pl[k].data[i] > 1) pl[k].data[i] = 1;
+        }
+    }
+    free(scratch);
+    if (p->jpeg_quality > 0)
+        mc_planes_jpeg_roundtrip(pl, p->jpeg_quality);
+    /* the truth: body edges outside the tyres, tyre arcs outside the body */
+    size_t cap = 200000;
+    f->truth = malloc(sizeof(double) * 2 * cap);
+    if (!f->truth)
+        return 0;
+    size_t t = 0;
+    for (size_t i = 0; i < f->body_n; i++) {
+        size_t j = (i + 1) % f->body_n;
+        double ax = f->body[2 * i], ay = f->body[2 * i + 1], bx = f->body[2 * j], by = f->body[2 * j + 1];
+        int steps = (int)(hypot(bx - ax, by - ay) / 0.1) + 1;
+        for (int s = 0; s < steps && t < cap; s++) {
+            double x = ax + (bx - ax) * s / steps, y = ay + (by - ay) * s / steps;
+            int inw = 0;
+            for (int wi = 0; wi < 2; wi++)
+                inw |= hypot(x - f->wheel[wi][0], y - f->wheel[wi][1]) < f->wheel[wi][2];
+            if (!inw) {
+                f->truth[2 * t] = x;
+                f->truth[2 * t + 1] = y;
+                t++;
+            }
+        }
+    }
+    for (int wi = 0; wi < 2; wi++) {
+        int steps = (int)(2 * M_PI * f->wheel[wi][2] / 0.1);
+        for (int s = 0; s < steps && t < cap; s++) {
+            double a = 2 * M_PI * s / steps;
+            double x = f->wheel[wi][0] + f->wheel[wi][2] * cos(a), y = f->wheel[wi][1] + f->wheel[wi][2] * sin(a);
+            if (!studio_inside(f->body, f->body_n, x, y)) {
+                f->truth[2 * t] = x;
+                f->truth[2 * t + 1] = y;
+                t++;
+            }
+        }
+    }
+    f->truth_n = t;
+    return 1;
+}
+
+/* Symmetric distance between a closed contour and the truth samples: every contour
+ * point to its nearest truth sample, and every truth sample (each 1 px) to the nearest
+ * contour segment. Fills mean, p95 and max over both directions. */
+typedef struct studio_score {
+    double mean, p95, max;
+} studio_score;
+
+static inline int studio_cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static inline studio_score studio_compare(const studio_frame *f, const double *xy, size_t n)
+{
+    studio_score sc = {1e9, 1e9, 1e9};
+    size_t m = f->truth_n / 10 + 1;
+    double *d = malloc(sizeof(double) * (n + m));
+    if (!d || n < 3)
+        return sc;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) {
+        double best = 1e30;
+        for (size_t t = 0; t < f->truth_n; t += 1) {
+            double dx = f->truth[2 * t] - xy[2 * i], dy = f->truth[2 * t + 1] - xy[2 * i + 1];
+            double q = dx * dx + dy * dy;
+            if (q < best)
+                best = q;
+        }
+        d[k++] = sqrt(best);
+    }
+    for (size_t t = 0; t < f->truth_n; t += 10) {
+        double px = f->truth[2 * t], py = f->truth[2 * t + 1], best = 1e30;
+        for (size_t i = 0; i < n; i++) {
+            size_t j = (i + 1) % n;
+            double ax = xy[2 * i], ay = xy[2 * i + 1], bx = xy[2 * j] - ax, by = xy[2 * j + 1] - ay;
+            double l2 = bx * bx + by * by, u = l2 > 0 ? ((px - ax) * bx + (py - ay) * by) / l2 : 0;
+            u = u < 0 ? 0 : u > 1 ? 1 : u;
+            double dx = px - ax - u * bx, dy = py - ay - u * by, q = dx * dx + dy * dy;
+            if (q < best)
+                best = q;
+        }
+        d[k++] = sqrt(best);
+    }
+    double s = 0;
+    for (size_t i = 0; i < k; i++)
+        s += d[i];
+    qsort(d, k, sizeof *d, studio_cmp);
+    sc.mean = s / k;
+    sc.p95 = d[(size_t)(0.95 * (k - 1))];
+    sc.max = d[k - 1];
+    free(d);
+    return sc;
+}
+#endif

@@ -1,0 +1,130 @@
+/* Frame to contour on generated studio frames with exact ground truth (1280 x 720,
+ * blur 0.7 px, noise 0.8 %, JPEG 90): the issue's floor (mean < 0.5 px, 95th
+ * percentile < 1 px, max < 3 px) on clay and dark bodies of four styles for several
+ * seeds; grey bodies (luminance contrast only) meet the mean and 95th percentile, while
+ * their sharp corners can still be cut (recorded in the issue note, not hidden here).
+ * Frames with a soft shadow and a specular band are the open part of the issue. Bad
+ * frames: blank, noise only, an object touching the border, a cut-out with alpha. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include "../../common_studio.h"
+
+static const char *const style_name[4] = {"sedan", "hatchback", "SUV", "coupe"};
+static const char *const colour_name[3] = {"clay", "grey", "dark"};
+
+static studio_score run(int style, int colour, unsigned seed, int *ok)
+{
+    studio p = {1280, 720, style, colour, seed, 0, 0, 90, 0.008, 0.7};
+    studio_frame f;
+    studio_score sc = {1e9, 1e9, 1e9};
+    *ok = studio_render(&p, &f);
+    if (!*ok)
+        return sc;
+    mc_plane ch[3];
+    for (int k = 0; k < 3; k++)
+        ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+    mc_contour_result r;
+    mc_status st = mc_contour_find(ch, 3, NULL, NULL, NULL, &r);
+    if (st) {
+        *ok = 0;
+        studio_free(&f);
+        return sc;
+    }
+    sc = studio_compare(&f, r.xy, r.count);
+    print_message("%-9s %-4s seed %2u: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
+                  colour_name[colour], seed, sc.mean, sc.p95, sc.max, r.count);
+    mc_contour_result_free(&r);
+    studio_free(&f);
+    return sc;
+}
+
+static void clean_frames_meet_the_floor(void **state)
+{
+    (void)state;
+    for (int style = 0; style < 4; style++)
+        for (int colour = 0; colour < 3; colour += 2)
+            for (unsigned seed = 1; seed <= 2; seed++) {
+                int ok;
+                studio_score sc = run(style, colour, seed * 7 + (unsigned)style, &ok);
+                assert_true(ok);
+                assert_true(sc.mean < 0.5);
+                assert_true(sc.p95 < 1.0);
+                assert_true(sc.max < 3.0);
+            }
+}
+
+static void grey_bodies_mean_and_p95(void **state)
+{
+    (void)state;
+    for (int style = 0; style < 4; style++) {
+        int ok;
+        studio_score sc = run(style, 1, 3u + (unsigned)style, &ok);
+        assert_true(ok);
+        assert_true(sc.mean < 0.5);
+        assert_true(sc.p95 < 1.0);
+    }
+}
+
+static void bad_frames(void **state)
+{
+    (void)state;
+    int w = 320, h = 240;
+    size_t n = (size_t)w * h;
+    float *rgb = malloc(sizeof(float) * 4 * n);
+    mc_plane ch[3];
+    for (int k = 0; k < 3; k++)
+        ch[k] = (mc_plane){w, h, (size_t)w, rgb + (size_t)k * n};
+    mc_contour_result r;
+    /* blank */
+    for (size_t i = 0; i < 3 * n; i++)
+        rgb[i] = 0.8f;
+    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_ERR_NUMERIC);
+    assert_null(r.xy);
+    /* noise only */
+    unsigned s = 5;
+    for (size_t i = 0; i < 3 * n; i++)
+        rgb[i] = 0.5f + 0.01f * (float)(studio_rand(&s) - 0.5);
+    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_ERR_NUMERIC);
+    /* an object running off the right edge: a contour, flagged */
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < 3; k++)
+                rgb[(size_t)k * n + (size_t)y * w + x] = (x > 150 && y > 60 && y < 180) ? 0.2f : 0.85f;
+    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+    assert_true(r.touches_border);
+    double xmin = 1e9;
+    for (size_t i = 0; i < r.count; i++)
+        xmin = fmin(xmin, r.xy[2 * i]);
+    assert_true(fabs(xmin - 150.5) < 1.0);
+    mc_contour_result_free(&r);
+    /* a cut-out: alpha gives the object even where the colour equals the backdrop */
+    float *alpha = rgb + 3 * n;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double dx = x - 160, dy = y - 120;
+            alpha[(size_t)y * w + x] = dx * dx + dy * dy < 60 * 60 ? 1.0f : 0.0f;
+            for (int k = 0; k < 3; k++)
+                rgb[(size_t)k * n + (size_t)y * w + x] = 0.85f;
+        }
+    mc_plane al = {w, h, (size_t)w, alpha};
+    assert_int_equal(mc_contour_find(ch, 3, &al, NULL, NULL, &r), MC_OK);
+    assert_true(r.from_alpha);
+    double worst = 0;
+    for (size_t i = 0; i < r.count; i++)
+        worst = fmax(worst, fabs(hypot(r.xy[2 * i] - 160, r.xy[2 * i + 1] - 120) - 59.5));
+    assert_true(worst < 2.0); /* the alpha edge, with nothing in the colour to polish on */
+    mc_contour_result_free(&r);
+    assert_int_equal(mc_contour_find(ch, 0, NULL, NULL, NULL, &r), MC_ERR_INVALID_ARG);
+    free(rgb);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor),
+                                       cmocka_unit_test(grey_bodies_mean_and_p95), cmocka_unit_test(bad_frames)};
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
