@@ -25,10 +25,36 @@ void mc_contour_result_free(mc_contour_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int cmp_float(const void *a, const void *b)
+/* the k-th smallest of n floats (reorders them): Hoare's selection, O(n) expected */
+static float select_kth(float *a, size_t n, size_t k)
 {
-    float x = *(const float *)a, y = *(const float *)b;
-    return x < y ? -1 : x > y;
+    size_t lo = 0, hi = n - 1;
+    while (lo < hi) {
+        float pivot = a[lo + (hi - lo) / 2];
+        size_t i = lo, j = hi;
+        while (i <= j) {
+            while (a[i] < pivot)
+                i++;
+            while (a[j] > pivot)
+                j--;
+            if (i <= j) {
+                float t = a[i];
+                a[i] = a[j];
+                a[j] = t;
+                i++;
+                if (j == 0)
+                    break;
+                j--;
+            }
+        }
+        if (k <= j)
+            hi = j;
+        else if (k >= i)
+            lo = i;
+        else
+            break;
+    }
+    return a[k];
 }
 
 mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, const mc_plane *bg,
@@ -91,89 +117,98 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
             mask[i] = D.data[i] > 0.5f;
         out->from_alpha = 1;
     } else {
-        /* the backdrop without a plate: per channel a quadratic surface in (x, y) fitted
-         * by least squares to the frame's border band, which takes a gradient and a
-         * vignette; the border's residuals give the noise the threshold must clear */
-        double coef[4][6];
-        int bw = w / 25 > 2 ? w / 25 : 2;
-        unsigned char *use = (unsigned char *)iscratch; /* border pixels kept by the robust fit */
-        for (int y = 0; y < h; y++)
-            for (int x = 0; x < w; x++)
-                use[(size_t)y * w + x] = x < bw || y < bw || x >= w - bw || y >= h - bw;
-        for (int round = 0; round < 3 && !bg; round++) {
+        /* the backdrop without a plate. Studio backdrops change mostly from row to row
+         * (wall, horizon, floor, a vertical gradient): each row's backdrop is the line
+         * between the median colours of its left and right margins, plus an x profile
+         * (vignetting) from the top and bottom bands' residuals, smoothed. */
+        int mw = w / 25 > 2 ? w / 25 : 2, mh = h / 25 > 2 ? h / 25 : 2;
+        float *row_l = malloc(sizeof(float) * (size_t)h * nc), *row_r = malloc(sizeof(float) * (size_t)h * nc);
+        float *colp = malloc(sizeof(float) * (size_t)w * nc);
+        if (!row_l || !row_r || !colp) {
+            free(row_l);
+            free(row_r);
+            free(colp);
+            st = MC_ERR_NOMEM;
+            goto done;
+        }
+        if (!bg) {
             for (int c = 0; c < nc; c++) {
-                double M[6][7] = {{0}};
-                for (int y = 0; y < h; y++)
-                    for (int x = 0; x < w; x++) {
-                        if (!use[(size_t)y * w + x])
-                            continue;
-                        double X = (double)x / w - 0.5, Y = (double)y / h - 0.5;
-                        double b[6] = {1, X, Y, X * X, X * Y, Y * Y};
-                        double val = wc[c].data[(size_t)y * w + x];
-                        for (int i = 0; i < 6; i++) {
-                            for (int j = 0; j < 6; j++)
-                                M[i][j] += b[i] * b[j];
-                            M[i][6] += b[i] * val;
-                        }
-                    }
-                for (int col = 0; col < 6; col++) { /* Gauss-Jordan, partial pivoting */
-                    int piv = col;
-                    for (int r = col + 1; r < 6; r++)
-                        if (fabs(M[r][col]) > fabs(M[piv][col]))
-                            piv = r;
-                    for (int j = 0; j < 7; j++) {
-                        double t = M[col][j];
-                        M[col][j] = M[piv][j];
-                        M[piv][j] = t;
-                    }
-                    double d = M[col][col];
-                    if (fabs(d) < 1e-12)
-                        d = 1e-12;
-                    for (int j = 0; j < 7; j++)
-                        M[col][j] /= d;
-                    for (int r = 0; r < 6; r++)
-                        if (r != col) {
-                            double fct = M[r][col];
-                            for (int j = 0; j < 7; j++)
-                                M[r][j] -= fct * M[col][j];
-                        }
+                for (int y = 0; y < h; y++) {
+                    const float *r = wc[c].data + (size_t)y * w;
+                    for (int k = 0; k < mw; k++)
+                        scratch[k] = r[k];
+                    row_l[(size_t)c * h + y] = select_kth(scratch, (size_t)mw, (size_t)mw / 2);
+                    for (int k = 0; k < mw; k++)
+                        scratch[k] = r[w - 1 - k];
+                    row_r[(size_t)c * h + y] = select_kth(scratch, (size_t)mw, (size_t)mw / 2);
                 }
-                for (int i = 0; i < 6; i++)
-                    coef[c][i] = M[i][6];
+                (void)0;
             }
-            /* drop border pixels far from the fit (an object reaching the border) */
-            size_t cnt = 0;
-            for (int y = 0; y < h; y++)
-                for (int x = 0; x < w; x++) {
-                    size_t i = (size_t)y * w + x;
-                    if (!(x < bw || y < bw || x >= w - bw || y >= h - bw))
-                        continue;
-                    double X = (double)x / w - 0.5, Y = (double)y / h - 0.5, d2 = 0;
-                    for (int c = 0; c < nc; c++) {
-                        double m = coef[c][0] + coef[c][1] * X + coef[c][2] * Y + coef[c][3] * X * X +
-                                   coef[c][4] * X * Y + coef[c][5] * Y * Y;
-                        d2 += (wc[c].data[i] - m) * (wc[c].data[i] - m);
-                    }
-                    scratch[cnt++] = (float)sqrt(d2);
-                    D.data[i] = (float)sqrt(d2);
+            /* a row whose margins disagree strongly has the object at one of them (a
+             * bumper reaching the frame's edge): that one takes the other's colour; the
+             * object's side is the one farther from the margins' overall median */
+            float gmed[4];
+            for (int c = 0; c < nc; c++) {
+                size_t m = 0;
+                for (int y = 0; y < h; y++) {
+                    scratch[m++] = row_l[(size_t)c * h + y];
+                    scratch[m++] = row_r[(size_t)c * h + y];
                 }
-            qsort(scratch, cnt, sizeof *scratch, cmp_float);
-            float med = scratch[cnt / 2], cut = 3 * med > 0.02f ? 3 * med : 0.02f;
-            for (int y = 0; y < h; y++)
-                for (int x = 0; x < w; x++)
-                    if (x < bw || y < bw || x >= w - bw || y >= h - bw)
-                        use[(size_t)y * w + x] = D.data[(size_t)y * w + x] <= cut;
+                gmed[c] = select_kth(scratch, m, m / 2);
+            }
+            for (int y = 0; y < h; y++) {
+                float diff = 0, dl = 0, dr = 0;
+                for (int c = 0; c < nc; c++) {
+                    float l = row_l[(size_t)c * h + y], r = row_r[(size_t)c * h + y];
+                    diff = fmaxf(diff, fabsf(l - r));
+                    dl += fabsf(l - gmed[c]);
+                    dr += fabsf(r - gmed[c]);
+                }
+                if (diff > 0.15f)
+                    for (int c = 0; c < nc; c++) {
+                        if (dl > dr)
+                            row_l[(size_t)c * h + y] = row_r[(size_t)c * h + y];
+                        else
+                            row_r[(size_t)c * h + y] = row_l[(size_t)c * h + y];
+                    }
+            }
+            for (int c = 0; c < nc; c++) {
+                /* residual x profile from the top and bottom bands, then a box filter */
+                for (int x = 0; x < w; x++) {
+                    int m = 0;
+                    double tx = (double)x / (w - 1);
+                    for (int band = 0; band < 2; band++)
+                        for (int k = 0; k < mh; k++) {
+                            int y = band ? h - 1 - k : k;
+                            double base = (1 - tx) * row_l[(size_t)c * h + y] + tx * row_r[(size_t)c * h + y];
+                            scratch[m++] = (float)(wc[c].data[(size_t)y * w + x] - base);
+                        }
+                    colp[(size_t)c * w + x] = select_kth(scratch, (size_t)m, (size_t)m / 2);
+                }
+                int rad = w / 40 > 1 ? w / 40 : 1;
+                for (int x = 0; x < w; x++) {
+                    double acc = 0;
+                    int m = 0;
+                    for (int d = -rad; d <= rad; d++)
+                        if (x + d >= 0 && x + d < w) {
+                            acc += colp[(size_t)c * w + x + d];
+                            m++;
+                        }
+                    scratch[x] = (float)(acc / m);
+                }
+                memcpy(colp + (size_t)c * w, scratch, sizeof(float) * (size_t)w);
+            }
         }
         float dmax = 0;
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) {
                 size_t i = (size_t)y * w + x;
-                double X = (double)x / w - 0.5, Y = (double)y / h - 0.5;
+                double tx = (double)x / (w - 1);
                 float d2 = 0;
                 for (int c = 0; c < nc; c++) {
                     double m = bg ? wb[c].data[i]
-                                  : coef[c][0] + coef[c][1] * X + coef[c][2] * Y + coef[c][3] * X * X +
-                                        coef[c][4] * X * Y + coef[c][5] * Y * Y;
+                                  : (1 - tx) * row_l[(size_t)c * h + y] + tx * row_r[(size_t)c * h + y] +
+                                        colp[(size_t)c * w + x];
                     float d = wc[c].data[i] - (float)m;
                     d2 += d * d;
                 }
@@ -181,23 +216,25 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
                 if (D.data[i] > dmax)
                     dmax = D.data[i];
             }
+        free(row_l);
+        free(row_r);
+        free(colp);
         if (dmax < 0.03f) { /* nothing differs from the backdrop by 3 % */
             st = MC_ERR_NUMERIC;
             goto done;
         }
+        int bw = mw;
         mc_plane_gaussian(&D, 1.0, scratch);
         /* the border's residual level: the median over the border pixels the fit kept,
          * doubled (about the 90th percentile of a half-normal) */
         size_t cnt = 0;
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++)
-                if ((x < bw || y < bw || x >= w - bw || y >= h - bw) && (bg || use[(size_t)y * w + x]))
+                if (x < bw || y < mh || x >= w - bw || y >= h - mh)
                     scratch[cnt++] = D.data[(size_t)y * w + x];
         float noise = 0;
-        if (cnt) {
-            qsort(scratch, cnt, sizeof *scratch, cmp_float);
-            noise = 2 * scratch[cnt / 2];
-        }
+        if (cnt)
+            noise = 2 * select_kth(scratch, cnt, cnt / 2);
         for (size_t i = 0; i < n; i++)
             scratch[i] = D.data[i] / dmax;
         mc_plane Dn = {w, h, (size_t)w, scratch};
@@ -252,23 +289,44 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
     {
         /* luminance-weighted sum of the channels is not enough for a colour edge: the
          * full-resolution edge map uses every channel, smoothed lightly */
-        mc_plane E = {W, H, (size_t)W, full}, tmpc;
-        float *cs = full + N;
-        float *acc = malloc(sizeof(float) * N * (size_t)nc);
+        /* the edge map over the contour's bounding box (plus the polish's reach and the
+         * blur's radius), not the whole frame */
+        double bx0 = 1e30, by0 = 1e30, bx1 = -1e30, by1 = -1e30;
+        for (size_t i = 0; i < np; i++) {
+            bx0 = fmin(bx0, poly[2 * i]);
+            bx1 = fmax(bx1, poly[2 * i]);
+            by0 = fmin(by0, poly[2 * i + 1]);
+            by1 = fmax(by1, poly[2 * i + 1]);
+        }
+        int margin = (int)(3 * (sx > sy ? sx : sy)) + 12;
+        int rx0 = (int)bx0 - margin, ry0 = (int)by0 - margin, rx1 = (int)bx1 + margin, ry1 = (int)by1 + margin;
+        if (rx0 < 0) rx0 = 0;
+        if (ry0 < 0) ry0 = 0;
+        if (rx1 > W - 1) rx1 = W - 1;
+        if (ry1 > H - 1) ry1 = H - 1;
+        int rw = rx1 - rx0 + 1, rh = ry1 - ry0 + 1;
+        size_t RN = (size_t)rw * rh;
+        mc_plane E = {rw, rh, (size_t)rw, full};
+        float *cs = full + RN;
+        float *acc = malloc(sizeof(float) * RN * (size_t)nc);
         if (!acc) {
             st = MC_ERR_NOMEM;
             goto done;
         }
         mc_plane fc[4];
         for (int c = 0; c < nc; c++) {
-            fc[c] = (mc_plane){W, H, (size_t)W, acc + (size_t)c * N};
-            for (int y = 0; y < H; y++)
-                memcpy(fc[c].data + (size_t)y * W, ch[c].data + (size_t)y * ch[c].stride, sizeof(float) * (size_t)W);
+            fc[c] = (mc_plane){rw, rh, (size_t)rw, acc + (size_t)c * RN};
+            for (int y = 0; y < rh; y++)
+                memcpy(fc[c].data + (size_t)y * rw, ch[c].data + (size_t)(y + ry0) * ch[c].stride + rx0,
+                       sizeof(float) * (size_t)rw);
             mc_plane_gaussian(&fc[c], p.polish_sigma_px, cs);
         }
-        (void)tmpc;
         mc_edge_map(fc, nc, &E);
         free(acc);
+        for (size_t i = 0; i < np; i++) { /* into the box's coordinates and back after */
+            poly[2 * i] -= rx0;
+            poly[2 * i + 1] -= ry0;
+        }
         size_t nr = 0;
         mc_polygon_resample(poly, np, p.spacing_px, NULL, 0, &nr);
         res = malloc(2 * (nr + 8) * sizeof *res);
@@ -281,6 +339,10 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish(&E, res, nr, reach);
+        for (size_t i = 0; i < nr; i++) {
+            res[2 * i] += rx0;
+            res[2 * i + 1] += ry0;
+        }
         out->xy = res;
         out->count = nr;
         res = NULL;

@@ -107,26 +107,39 @@ size_t mc_gvf_scratch_size(int w, int h)
     return total + 64;
 }
 
-/* red-black Gauss-Seidel on (b + 4 mu) x - mu sum(nbrs) = r, both components */
+/* red-black Gauss-Seidel on (b + 4 mu) x - mu sum(nbrs) = r, both components; the
+ * border columns take the mirrored neighbours, the interior runs without lookups */
+static inline void gs_point(float *u, float *v, const float *un, const float *us, const float *vn, const float *vs,
+                            const float *b, const float *ru, const float *rv, int x, int xm, int xp, float mu)
+{
+    float inv = 1.0f / (b[x] + 4 * mu);
+    u[x] = (ru[x] + mu * (u[xm] + u[xp] + un[x] + us[x])) * inv;
+    v[x] = (rv[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x])) * inv;
+}
+
 static void smooth(level *L, int sweeps)
 {
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
     for (int s = 0; s < sweeps; s++)
         for (int colour = 0; colour < 2; colour++) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if ((size_t)w * h > 60000)
             for (int y = 0; y < h; y++) {
                 const int ym = mir(y - 1, h), yp = mir(y + 1, h);
                 float *u = L->u + (size_t)y * w, *v = L->v + (size_t)y * w;
                 const float *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
                 const float *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
                 const float *b = L->b + (size_t)y * w, *ru = L->ru + (size_t)y * w, *rv = L->rv + (size_t)y * w;
-                for (int x = (y + colour) & 1; x < w; x += 2) {
-                    const int xm = mir(x - 1, w), xp = mir(x + 1, w);
-                    float inv = 1.0f / (b[x] + 4 * mu);
-                    u[x] = (ru[x] + mu * (u[xm] + u[xp] + un[x] + us[x])) * inv;
-                    v[x] = (rv[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x])) * inv;
+                int x0 = (y + colour) & 1;
+                if (x0 == 0) {
+                    gs_point(u, v, un, us, vn, vs, b, ru, rv, 0, mir(-1, w), mir(1, w), mu);
+                    x0 = 2;
                 }
+                int x = x0;
+                for (; x < w - 1; x += 2)
+                    gs_point(u, v, un, us, vn, vs, b, ru, rv, x, x - 1, x + 1, mu);
+                if (x == w - 1)
+                    gs_point(u, v, un, us, vn, vs, b, ru, rv, x, mir(x - 1, w), mir(x + 1, w), mu);
             }
         }
 }
@@ -137,7 +150,7 @@ static double residual(level *L)
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
     double worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst) if ((size_t)w * h > 60000)
     for (int y = 0; y < h; y++) {
         const int ym = mir(y - 1, h), yp = mir(y + 1, h);
         for (int x = 0; x < w; x++) {
@@ -160,7 +173,7 @@ static double residual(level *L)
 /* average of the (up to) four fine cells under each coarse cell */
 static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw, int ch)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if ((size_t)cw * ch > 60000)
     for (int Y = 0; Y < ch; Y++)
         for (int X = 0; X < cw; X++) {
             float s = 0;
@@ -180,7 +193,7 @@ static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw
 /* bilinear interpolation of a cell-centred coarse plane, added to the fine one */
 static void prolong_add(const float *coarse, int cw, int ch, float *fine, int fw, int fh)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if ((size_t)fw * fh > 60000)
     for (int y = 0; y < fh; y++) {
         double cy = 0.5 * y - 0.25;
         int y0 = (int)floor(cy);
