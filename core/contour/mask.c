@@ -1,6 +1,7 @@
 /* Object masks: Otsu's threshold, the largest 8-connected piece with holes filled, and
  * its outer boundary traced along pixel edges. Depends on mc/contour.h. */
 #include "mc/contour.h"
+#include "../common/raster.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -137,45 +138,23 @@ mc_status mc_mask_trace(const unsigned char *mask, int w, int h, double *xy, siz
 {
     if (!mask || !count || w < 1 || h < 1)
         return MC_ERR_INVALID_ARG;
-    size_t start = (size_t)-1;
-    for (size_t i = 0; i < (size_t)w * h; i++)
-        if (mask[i]) {
-            start = i;
-            break;
-        }
-    if (start == (size_t)-1) {
-        *count = 0;
-        return MC_ERR_NUMERIC;
-    }
-#define IN(i, j) ((i) >= 0 && (j) >= 0 && (i) < w && (j) < h && mask[(size_t)(j) * w + (i)])
-    /* corners (i, j) of pixel edges; pixel (i, j) spans [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5].
-     * From the top-left pixel's top-left corner heading +x, the object is below (+y). */
-    int si = (int)(start % (size_t)w), sj = (int)(start / (size_t)w);
-    int ci = si, cj = sj, d = 0; /* 0 +x, 1 +y, 2 -x, 3 -y */
-    const int DI[4] = {1, 0, -1, 0}, DJ[4] = {0, 1, 0, -1};
-    size_t n = 0, guard = 4 * (size_t)w * h + 8;
-    do {
-        if (xy && n < cap) {
-            xy[2 * n] = ci - 0.5;
-            xy[2 * n + 1] = cj - 0.5;
-        }
-        n++;
-        ci += DI[d];
-        cj += DJ[d];
-        /* pixels ahead on the object side (right of travel on screen) and the other side */
-        int ri, rj, li, lj;
-        switch (d) {
-        case 0: ri = ci; rj = cj; li = ci; lj = cj - 1; break;
-        case 1: ri = ci - 1; rj = cj; li = ci; lj = cj; break;
-        case 2: ri = ci - 1; rj = cj - 1; li = ci - 1; lj = cj; break;
-        default: ri = ci; rj = cj - 1; li = ci - 1; lj = cj - 1; break;
-        }
-        if (IN(li, lj))
-            d = (d + 3) % 4; /* the object continues on the other side: turn towards it */
-        else if (!IN(ri, rj))
-            d = (d + 1) % 4; /* the object ends: turn round it */
-    } while ((ci != si || cj != sj || d != 0) && --guard);
-#undef IN
+    size_t n = mc_raster_trace(mask, w, h, NULL, 0);
     *count = n;
-    return xy && n > cap ? MC_ERR_RANGE : MC_OK;
+    if (n == 0)
+        return MC_ERR_NUMERIC;
+    if (!xy)
+        return MC_OK;
+    if (n > cap)
+        return MC_ERR_RANGE;
+    int *c = malloc(2 * n * sizeof *c);
+    if (!c)
+        return MC_ERR_NOMEM;
+    mc_raster_trace(mask, w, h, c, n);
+    /* corner (i, j) of pixel (i, j) lies at (i - 0.5, j - 0.5) in pixel-centre coordinates */
+    for (size_t k = 0; k < n; k++) {
+        xy[2 * k] = c[2 * k] - 0.5;
+        xy[2 * k + 1] = c[2 * k + 1] - 0.5;
+    }
+    free(c);
+    return MC_OK;
 }

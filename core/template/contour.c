@@ -5,6 +5,7 @@
  * two cells of their chord (a traced corner lies at most a cell diagonal from a
  * straight boundary edge) are replaced by that edge. Depends on mc/template.h and libm. */
 #include "mc/template.h"
+#include "../common/raster.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -272,41 +273,26 @@ mc_status mc_contour_outer(const mc_mesh *m, const mc_view *view, const mc_conto
         goto done;
     }
     /* trace the cell-edge boundary with the object on the left: from the lowest, then
-     * leftmost cell's bottom-left corner, heading right */
-    size_t start = 0;
-    for (size_t c = 0; c < NC; c++)
-        if (label[c] == best) {
-            start = c;
-            break;
-        }
-#define IN(i, j) ((i) >= 0 && (j) >= 0 && (i) < g.W && (j) < g.H && label[(size_t)(j) * g.W + (i)] == best)
+     * leftmost cell's corner, heading right */
     {
-        int si = (int)(start % (size_t)g.W), sj = (int)(start / (size_t)g.W);
-        int ci = si, cj = sj, d = 0; /* 0 right, 1 up, 2 left, 3 down */
-        const int DI[4] = {1, 0, -1, 0}, DJ[4] = {0, 1, 0, -1};
-        size_t guard = 4 * NC + 8;
-        do {
-            if (!push(&loop, g.u0 + ci * h, g.v0 + cj * h, -1)) {
+        unsigned char *cells = (unsigned char *)stack; /* the flood fill's stack is free now */
+        for (size_t c = 0; c < NC; c++)
+            cells[c] = label[c] == best;
+        size_t nc = mc_raster_trace(cells, g.W, g.H, NULL, 0);
+        int *corners = malloc(2 * nc * sizeof *corners);
+        if (!corners) {
+            st = MC_ERR_NOMEM;
+            goto done;
+        }
+        mc_raster_trace(cells, g.W, g.H, corners, nc);
+        for (size_t k = 0; k < nc; k++)
+            if (!push(&loop, g.u0 + corners[2 * k] * h, g.v0 + corners[2 * k + 1] * h, -1)) {
+                free(corners);
                 st = MC_ERR_NOMEM;
                 goto done;
             }
-            ci += DI[d];
-            cj += DJ[d];
-            /* cells ahead-left and ahead-right of corner (ci, cj) for heading d */
-            int al_i, al_j, ar_i, ar_j;
-            switch (d) {
-            case 0: al_i = ci; al_j = cj; ar_i = ci; ar_j = cj - 1; break;
-            case 1: al_i = ci - 1; al_j = cj; ar_i = ci; ar_j = cj; break;
-            case 2: al_i = ci - 1; al_j = cj - 1; ar_i = ci - 1; ar_j = cj; break;
-            default: al_i = ci; al_j = cj - 1; ar_i = ci - 1; ar_j = cj - 1; break;
-            }
-            if (IN(ar_i, ar_j))
-                d = (d + 3) % 4; /* turn right */
-            else if (!IN(al_i, al_j))
-                d = (d + 1) % 4; /* turn left */
-        } while ((ci != si || cj != sj || d != 0) && --guard);
+        free(corners);
     }
-#undef IN
     /* nodes binned by cell, to find the node each traced corner lies on */
     bin_start = calloc(NC + 1, sizeof *bin_start);
     bin_node = malloc(m->node_count * sizeof *bin_node);
