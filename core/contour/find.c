@@ -25,6 +25,39 @@ void mc_contour_result_free(mc_contour_result *r)
     memset(r, 0, sizeof *r);
 }
 
+/* Binary dilation (grow = 1) or erosion of a 0/1 mask by a square of radius r, as two
+ * separable running-count passes; tmp holds w * h bytes. */
+static void morph_square(unsigned char *m, int w, int h, int r, int grow, unsigned char *tmp)
+{
+    for (int y = 0; y < h; y++) { /* rows into tmp */
+        const unsigned char *row = m + (size_t)y * w;
+        int cnt = 0;
+        for (int x = 0; x < r && x < w; x++)
+            cnt += row[x];
+        for (int x = 0; x < w; x++) {
+            if (x + r < w)
+                cnt += row[x + r];
+            if (x - r - 1 >= 0)
+                cnt -= row[x - r - 1];
+            int lo = x - r < 0 ? 0 : x - r, hi = x + r >= w ? w - 1 : x + r;
+            tmp[(size_t)y * w + x] = grow ? cnt > 0 : cnt == hi - lo + 1;
+        }
+    }
+    for (int x = 0; x < w; x++) { /* columns back into m */
+        int cnt = 0;
+        for (int y = 0; y < r && y < h; y++)
+            cnt += tmp[(size_t)y * w + x];
+        for (int y = 0; y < h; y++) {
+            if (y + r < h)
+                cnt += tmp[(size_t)(y + r) * w + x];
+            if (y - r - 1 >= 0)
+                cnt -= tmp[(size_t)(y - r - 1) * w + x];
+            int lo = y - r < 0 ? 0 : y - r, hi = y + r >= h ? h - 1 : y + r;
+            m[(size_t)y * w + x] = grow ? cnt > 0 : cnt == hi - lo + 1;
+        }
+    }
+}
+
 /* the k-th smallest of n floats (reorders them): Hoare's selection, O(n) expected */
 static float select_kth(float *a, size_t n, size_t k)
 {
@@ -246,6 +279,37 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
             mask[i] = D.data[i] > thr;
     }
     size_t area = 0;
+    {
+        /* a highlight as bright as the backdrop can cut the body in two: when a second
+         * piece is a tenth of the largest or more, close the mask (dilate, erode) first */
+        unsigned char *copy = malloc(n), *tmp = malloc(n);
+        if (!copy || !tmp) {
+            free(copy);
+            free(tmp);
+            st = MC_ERR_NOMEM;
+            goto done;
+        }
+        memcpy(copy, mask, n);
+        size_t total = 0, largest = 0;
+        for (size_t i = 0; i < n; i++)
+            total += mask[i];
+        mc_mask_largest(copy, w, h, iscratch, &largest, NULL);
+        /* what is left after the largest piece: its own largest piece */
+        for (size_t i = 0; i < n; i++)
+            tmp[i] = mask[i] && !copy[i];
+        size_t second = 0;
+        if (total > largest)
+            mc_mask_largest(tmp, w, h, iscratch, &second, NULL);
+        if (second * 10 >= largest && largest > 0) {
+            int r = (int)(0.015 * (w > h ? w : h) + 0.5);
+            if (r < 2)
+                r = 2;
+            morph_square(mask, w, h, r, 1, tmp);
+            morph_square(mask, w, h, r, 0, tmp);
+        }
+        free(copy);
+        free(tmp);
+    }
     mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border);
     out->area_frac = (double)area / n;
     if (out->area_frac < p.min_area_frac) {

@@ -3,7 +3,9 @@
  * percentile < 1 px, max < 3 px) on clay and dark bodies of four styles for several
  * seeds; grey bodies (luminance contrast only) meet the mean and 95th percentile, while
  * their sharp corners can still be cut (recorded in the issue note, not hidden here).
- * Frames with a soft shadow and a specular band are the open part of the issue. Bad
+ * With a specular band the floor holds for clay and dark (the mask is closed when the
+ * band cuts it in two).
+ * Frames with a soft shadow under the body are the open part of the issue. Bad
  * frames: blank, noise only, an object touching the border, a cut-out with alpha. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -16,9 +18,9 @@
 static const char *const style_name[4] = {"sedan", "hatchback", "SUV", "coupe"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
 
-static studio_score run(int style, int colour, unsigned seed, int *ok)
+static studio_score run_frame(int style, int colour, unsigned seed, int specular, int *ok)
 {
-    studio p = {1280, 720, style, colour, seed, 0, 0, 90, 0.008, 0.7};
+    studio p = {1280, 720, style, colour, seed, 0, specular, 90, 0.008, 0.7};
     studio_frame f;
     studio_score sc = {1e9, 1e9, 1e9};
     *ok = studio_render(&p, &f);
@@ -35,11 +37,34 @@ static studio_score run(int style, int colour, unsigned seed, int *ok)
         return sc;
     }
     sc = studio_compare(&f, r.xy, r.count);
-    print_message("%-9s %-4s seed %2u: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
-                  colour_name[colour], seed, sc.mean, sc.p95, sc.max, r.count);
+    print_message("%-9s %-4s seed %2u%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
+                  colour_name[colour], seed, specular ? " specular" : "", sc.mean, sc.p95, sc.max, r.count);
     mc_contour_result_free(&r);
     studio_free(&f);
     return sc;
+}
+
+static studio_score run(int style, int colour, unsigned seed, int *ok)
+{
+    return run_frame(style, colour, seed, 0, ok);
+}
+
+static void specular_band(void **state)
+{
+    (void)state;
+    /* a highlight band across the body: clay and dark bodies hold the floor. A grey body
+     * whose band matches the backdrop does not yet, for every seed (the issue stays open
+     * on it), so it is not claimed here. */
+    for (int style = 0; style < 4; style++)
+        for (int colour = 0; colour < 3; colour += 2)
+            for (unsigned seed = 0; seed < 2; seed++) {
+                int ok;
+                studio_score sc = run_frame(style, colour, 30u + seed * 11 + (unsigned)(3 * style + colour), 1, &ok);
+                assert_true(ok);
+                assert_true(sc.mean < 0.5);
+                assert_true(sc.p95 < 1.0);
+                assert_true(sc.max < 3.0);
+            }
 }
 
 static void clean_frames_meet_the_floor(void **state)
@@ -125,6 +150,7 @@ static void bad_frames(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor),
-                                       cmocka_unit_test(grey_bodies_mean_and_p95), cmocka_unit_test(bad_frames)};
+                                       cmocka_unit_test(grey_bodies_mean_and_p95), cmocka_unit_test(specular_band),
+                                       cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
