@@ -343,7 +343,18 @@ mc_status mc_abaqus_write(const mc_mesh *m, mc_buf *o)
         }
         char tmp[MC_NAME_MAX + 16];
         const char *lbl = mc_part_label(m, m->parts[p].id, tmp, sizeof tmp);
-        ok = ok && mc_buf_printf(o, "*SHELL SECTION, ELSET=%s, MATERIAL=STEEL\n1.0, 5\n", lbl);
+        int solid = 0, any = 0;
+        for (size_t e = 0; e < m->elem_count; e++)
+            if (m->elem_part[e] == m->parts[p].id) {
+                int t = m->elem_type[e];
+                any = 1;
+                solid = t == MC_ELEM_TETRA4 || t == MC_ELEM_TETRA10 || t == MC_ELEM_PENTA6 || t == MC_ELEM_HEXA8 ||
+                        t == MC_ELEM_HEXA20;
+                break;
+            }
+        if (any)
+            ok = ok && (solid ? mc_buf_printf(o, "*SOLID SECTION, ELSET=%s, MATERIAL=STEEL\n", lbl)
+                              : mc_buf_printf(o, "*SHELL SECTION, ELSET=%s, MATERIAL=STEEL\n1.0, 5\n", lbl));
     }
     for (size_t s = 0; s < m->set_count && ok; s++) {
         const mc_node_set *ns = &m->sets[s];

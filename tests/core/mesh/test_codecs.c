@@ -386,6 +386,14 @@ static void keyword_variants(void **state)
     assert_int_equal(m.elem_type[0], MC_ELEM_QUAD4);
     assert_int_equal(m.elem_type[1], MC_ELEM_TETRA4);
     assert_int_equal(mc_mesh_find_set(&m, "nose"), 0);
+    {
+        /* a solid part is written with a solid section */
+        mc_buf ab = {0};
+        assert_int_equal(mc_deck_write(MC_FORMAT_ABAQUS, &m, &ab), MC_OK);
+        assert_non_null(strstr(ab.data, "*SOLID SECTION, ELSET=part_2"));
+        assert_non_null(strstr(ab.data, "*SHELL SECTION, ELSET=part_1"));
+        mc_buf_free(&ab);
+    }
     m.xyz[0] = 1234.56789012345; /* one fixed field rewritten in its 16 columns, all used */
     mc_buf o = {0};
     assert_int_equal(mc_deck_patch(&dk, &m, &o), MC_OK);
