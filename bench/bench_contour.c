@@ -59,6 +59,7 @@ int main(int argc, char **argv)
     printf("memory bandwidth (triad): %.1f GB/s; one GVF smoother sweep at that rate: %.2f ns/pixel\n", bw,
            28.0 / bw);
     const int sizes[3][2] = {{640, 480}, {1280, 720}, {1920, 1080}};
+    printf("whole contour: best of 5 calls sharing one workspace, as the live loop does\n");
     printf("%-10s %9s %8s %10s %12s %9s %9s %9s %9s  %s\n", "frame", "work", "cycles", "GVF ms", "ns/px/sweep",
            "ref ns/px", "snake ms", "prep ms", "total ms", "accuracy mean/p95/max px");
     for (int s = 0; s < 3; s++) {
@@ -74,9 +75,10 @@ int main(int argc, char **argv)
         double best = 1e30;
         mc_contour_result keep;
         memset(&keep, 0, sizeof keep);
+        mc_contour_workspace ws = {NULL, 0}; /* as the live loop keeps it */
         for (int rep = 0; rep < 5; rep++) {
             double t0 = now();
-            if (mc_contour_find(ch, 3, NULL, NULL, NULL, &r))
+            if (mc_contour_find_ws(ch, 3, NULL, NULL, NULL, &ws, &r))
                 return 1;
             double t = now() - t0;
             if (t < best) {
@@ -87,6 +89,7 @@ int main(int argc, char **argv)
                 mc_contour_result_free(&r);
             }
         }
+        mc_contour_workspace_free(&ws);
         studio_score sc = studio_compare(&f, keep.xy, keep.count);
         /* smoother cost per sweep: time one V-cycle-free sweep set on the working size */
         int w = W > H ? 640 : 640 * W / H, h = W > H ? 640 * H / W : 640;
@@ -98,12 +101,14 @@ int main(int argc, char **argv)
         mc_plane_resize(&ch[0], &fp);
         memcpy(tmpf.data, fp.data, sizeof(float) * n);
         mc_gvf_stats gst;
+        mc_gvf_fast(&fp, 0.2, 5e-5, 30, &u, &v, gs, &gst); /* once to fault the pages in */
+        mc_plane_resize(&ch[0], &fp);
         double t0 = now();
-        mc_gvf_fast(&fp, 0.2, 1e-5, 30, &u, &v, gs, &gst);
+        mc_gvf_fast(&fp, 0.2, 5e-5, 30, &u, &v, gs, &gst);
         double tg = now() - t0;
-        /* a V(2,2) cycle is about 6 fine-grid sweeps' worth of work (4 smoothing, 1
-         * residual, 4/3 for the coarser levels) */
-        double ns_sweep = tg / (gst.cycles * 6.0 * 4.0 / 3.0) / n * 1e9;
+        /* a V(2,2) cycle is about 7 fine-grid sweeps' worth of work (4 smoothing, 2
+         * residuals, 1 prolongation; 4/3 for the coarser levels) */
+        double ns_sweep = tg / (gst.cycles * 7.0 * 4.0 / 3.0) / n * 1e9;
         int done = 0;
         t0 = now();
         mc_gvf_reference(&tmpf, 0.2, 50, 0, &u, &v, &done);

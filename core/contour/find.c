@@ -6,6 +6,7 @@
 #include "mc/contour.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -90,8 +91,31 @@ static float select_kth(float *a, size_t n, size_t k)
     return a[k];
 }
 
+void mc_contour_workspace_free(mc_contour_workspace *ws)
+{
+    if (!ws)
+        return;
+    free(ws->mem);
+    ws->mem = NULL;
+    ws->cap = 0;
+}
+
+/* carves 64-byte aligned blocks out of a workspace */
+static void *carve(unsigned char **p, size_t bytes)
+{
+    void *r = *p;
+    *p += (bytes + 63) & ~(size_t)63;
+    return r;
+}
+
 mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, const mc_plane *bg,
                           const mc_contour_params *prm, mc_contour_result *out)
+{
+    return mc_contour_find_ws(ch, nc, alpha, bg, prm, NULL, out);
+}
+
+mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, const mc_plane *bg,
+                             const mc_contour_params *prm, mc_contour_workspace *ws_in, mc_contour_result *out)
 {
     if (!ch || nc < 1 || nc > 4 || !out)
         return MC_ERR_INVALID_ARG;
@@ -107,10 +131,10 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
     if (prm)
         p = *prm;
     if (p.work_px <= 0) p.work_px = 640;
-    if (p.sigma_px <= 0) p.sigma_px = 1.5;
+    if (p.sigma_px <= 0) p.sigma_px = 1.0;
     if (p.polish_sigma_px <= 0) p.polish_sigma_px = 1.0;
     if (p.mu <= 0) p.mu = 0.2;
-    if (p.gvf_tol <= 0) p.gvf_tol = 1e-5;
+    if (p.gvf_tol <= 0) p.gvf_tol = 5e-5;
     if (p.min_area_frac <= 0) p.min_area_frac = 0.005;
     if (p.spacing_px <= 0) p.spacing_px = 1.0;
     double t0 = now_ms();
@@ -123,16 +147,28 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
     double sx = (double)W / w, sy = (double)H / h;
     size_t n = (size_t)w * h, N = (size_t)W * H;
     mc_status st = MC_OK;
-    float *buf = malloc(sizeof(float) * (n * (size_t)(2 * nc + 5)));
-    unsigned char *mask = malloc(n);
-    int *iscratch = malloc(2 * n * sizeof *iscratch);
-    float *gs = malloc(sizeof(float) * mc_gvf_scratch_size(w, h));
-    float *full = malloc(sizeof(float) * 2 * N);
+    /* the large buffers come from one workspace block */
+    mc_contour_workspace local = {NULL, 0}, *ws = ws_in ? ws_in : &local;
+    size_t need = 64 * 12 + sizeof(float) * n * (size_t)(2 * nc + 5) + 3 * n + sizeof(int) * 2 * n +
+                  sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 2 * N + sizeof(float) * N * (size_t)nc;
     double *poly = NULL, *res = NULL;
-    if (!buf || !mask || !iscratch || !gs || !full) {
-        st = MC_ERR_NOMEM;
-        goto done;
+    if (ws->cap < need) {
+        free(ws->mem);
+        ws->mem = malloc(need);
+        ws->cap = ws->mem ? need : 0;
+        if (!ws->mem) {
+            memset(out, 0, sizeof *out);
+            return MC_ERR_NOMEM;
+        }
     }
+    unsigned char *wp = (unsigned char *)(((uintptr_t)ws->mem + 63) & ~(uintptr_t)63);
+    float *buf = carve(&wp, sizeof(float) * n * (size_t)(2 * nc + 5));
+    unsigned char *mask = carve(&wp, n);
+    unsigned char *mcopy = carve(&wp, n), *mtmp = carve(&wp, n);
+    int *iscratch = carve(&wp, sizeof(int) * 2 * n);
+    float *gs = carve(&wp, sizeof(float) * mc_gvf_scratch_size(w, h));
+    float *full = carve(&wp, sizeof(float) * 2 * N);
+    float *accw = carve(&wp, sizeof(float) * N * (size_t)nc);
     mc_plane wc[4], wb[4], f = {w, h, (size_t)w, buf + 2 * nc * n}, D = {w, h, (size_t)w, buf + (2 * nc + 1) * n},
                             U = {w, h, (size_t)w, buf + (2 * nc + 2) * n}, V = {w, h, (size_t)w, buf + (2 * nc + 3) * n};
     float *scratch = buf + (2 * nc + 4) * n;
@@ -282,13 +318,7 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
     {
         /* a highlight as bright as the backdrop can cut the body in two: when a second
          * piece is a tenth of the largest or more, close the mask (dilate, erode) first */
-        unsigned char *copy = malloc(n), *tmp = malloc(n);
-        if (!copy || !tmp) {
-            free(copy);
-            free(tmp);
-            st = MC_ERR_NOMEM;
-            goto done;
-        }
+        unsigned char *copy = mcopy, *tmp = mtmp;
         memcpy(copy, mask, n);
         size_t total = 0, largest = 0;
         for (size_t i = 0; i < n; i++)
@@ -307,8 +337,6 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
             morph_square(mask, w, h, r, 1, tmp);
             morph_square(mask, w, h, r, 0, tmp);
         }
-        free(copy);
-        free(tmp);
     }
     mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border);
     out->area_frac = (double)area / n;
@@ -372,11 +400,7 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
         size_t RN = (size_t)rw * rh;
         mc_plane E = {rw, rh, (size_t)rw, full};
         float *cs = full + RN;
-        float *acc = malloc(sizeof(float) * RN * (size_t)nc);
-        if (!acc) {
-            st = MC_ERR_NOMEM;
-            goto done;
-        }
+        float *acc = accw;
         mc_plane fc[4];
         for (int c = 0; c < nc; c++) {
             fc[c] = (mc_plane){rw, rh, (size_t)rw, acc + (size_t)c * RN};
@@ -386,7 +410,6 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
             mc_plane_gaussian(&fc[c], p.polish_sigma_px, cs);
         }
         mc_edge_map(fc, nc, &E);
-        free(acc);
         for (size_t i = 0; i < np; i++) { /* into the box's coordinates and back after */
             poly[2 * i] -= rx0;
             poly[2 * i + 1] -= ry0;
@@ -413,11 +436,7 @@ mc_status mc_contour_find(const mc_plane *ch, int nc, const mc_plane *alpha, con
     }
     out->ms_polish = now_ms() - t3;
 done:
-    free(buf);
-    free(mask);
-    free(iscratch);
-    free(gs);
-    free(full);
+    mc_contour_workspace_free(&local);
     free(poly);
     free(res);
     if (st)

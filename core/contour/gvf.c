@@ -9,6 +9,9 @@
 #include <string.h>
 
 /* the mirrored index of Xu and Prince's BoundMirrorExpand: ghost -1 is pixel 1 */
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3")
+#endif
 static inline int mir(int i, int n)
 {
     if (n == 1)
@@ -87,6 +90,7 @@ typedef struct level {
     int w, h;
     double mu;
     float *u, *v, *ru, *rv, *b, *eu, *ev; /* solution, right-hand sides, coefficient, residuals */
+    float *id;                            /* 1 / (b + 4 mu) */
 } level;
 
 #define MAX_LEVELS 16
@@ -98,7 +102,7 @@ size_t mc_gvf_scratch_size(int w, int h)
     size_t total = 0;
     int lw = w, lh = h;
     for (int l = 0; l < MAX_LEVELS; l++) {
-        total += 7 * plane_floats(lw, lh);
+        total += 8 * plane_floats(lw, lh);
         if (lw <= 4 || lh <= 4)
             break;
         lw = (lw + 1) / 2;
@@ -107,17 +111,61 @@ size_t mc_gvf_scratch_size(int w, int h)
     return total + 64;
 }
 
-/* red-black Gauss-Seidel on (b + 4 mu) x - mu sum(nbrs) = r, both components; the
- * border columns take the mirrored neighbours, the interior runs without lookups */
+/* red-black Gauss-Seidel on (b + 4 mu) x - mu sum(nbrs) = r, both components, with the
+ * reciprocal diagonal precomputed; the border columns take the mirrored neighbours, the
+ * interior runs without lookups */
 static inline void gs_point(float *u, float *v, const float *un, const float *us, const float *vn, const float *vs,
-                            const float *b, const float *ru, const float *rv, int x, int xm, int xp, float mu)
+                            const float *id, const float *ru, const float *rv, int x, int xm, int xp, float mu)
 {
-    float inv = 1.0f / (b[x] + 4 * mu);
-    u[x] = (ru[x] + mu * (u[xm] + u[xp] + un[x] + us[x])) * inv;
-    v[x] = (rv[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x])) * inv;
+    u[x] = (ru[x] + mu * (u[xm] + u[xp] + un[x] + us[x])) * id[x];
+    v[x] = (rv[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x])) * id[x];
 }
 
+/* weighted Jacobi (omega 0.8) into the residual planes, swapped back: contiguous rows
+ * the compiler vectorises, for the large levels */
+#define OMEGA 0.8f
+static void jacobi_row(const float *restrict u, const float *restrict un, const float *restrict us,
+                       const float *restrict r, const float *restrict id, float *restrict o, int w, float mu)
+{
+    o[0] = (1 - OMEGA) * u[0] + OMEGA * (r[0] + mu * (2 * u[1] + un[0] + us[0])) * id[0];
+    for (int x = 1; x < w - 1; x++)
+        o[x] = (1 - OMEGA) * u[x] + OMEGA * (r[x] + mu * (u[x - 1] + u[x + 1] + un[x] + us[x])) * id[x];
+    o[w - 1] = (1 - OMEGA) * u[w - 1] + OMEGA * (r[w - 1] + mu * (2 * u[w - 2] + un[w - 1] + us[w - 1])) * id[w - 1];
+}
+
+static void smooth_jacobi(level *L, int sweeps)
+{
+    const int w = L->w, h = L->h;
+    const float mu = (float)L->mu;
+    for (int s = 0; s < sweeps; s++) {
+#pragma omp parallel for schedule(static) if ((size_t)w * h > 60000)
+        for (int y = 0; y < h; y++) {
+            const int ym = mir(y - 1, h), yp = mir(y + 1, h);
+            size_t o = (size_t)y * w;
+            jacobi_row(L->u + o, L->u + (size_t)ym * w, L->u + (size_t)yp * w, L->ru + o, L->id + o, L->eu + o, w, mu);
+            jacobi_row(L->v + o, L->v + (size_t)ym * w, L->v + (size_t)yp * w, L->rv + o, L->id + o, L->ev + o, w, mu);
+        }
+        float *t = L->u;
+        L->u = L->eu;
+        L->eu = t;
+        t = L->v;
+        L->v = L->ev;
+        L->ev = t;
+    }
+}
+
+/* Jacobi (3 sweeps for 2 of Gauss-Seidel) on levels of over 16k cells, red-black Gauss-
+ * Seidel below, where it is cheap and a much better near-solver for the coarse grids */
+static void smooth_gs(level *L, int sweeps);
 static void smooth(level *L, int sweeps)
+{
+    if ((size_t)L->w * L->h > 16384 && L->w >= 4)
+        smooth_jacobi(L, sweeps + sweeps / 2);
+    else
+        smooth_gs(L, sweeps);
+}
+
+static void smooth_gs(level *L, int sweeps)
 {
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
@@ -129,23 +177,23 @@ static void smooth(level *L, int sweeps)
                 float *u = L->u + (size_t)y * w, *v = L->v + (size_t)y * w;
                 const float *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
                 const float *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
-                const float *b = L->b + (size_t)y * w, *ru = L->ru + (size_t)y * w, *rv = L->rv + (size_t)y * w;
-                int x0 = (y + colour) & 1;
-                if (x0 == 0) {
-                    gs_point(u, v, un, us, vn, vs, b, ru, rv, 0, mir(-1, w), mir(1, w), mu);
-                    x0 = 2;
+                const float *id = L->id + (size_t)y * w, *ru = L->ru + (size_t)y * w, *rv = L->rv + (size_t)y * w;
+                int x = (y + colour) & 1;
+                if (x == 0) {
+                    gs_point(u, v, un, us, vn, vs, id, ru, rv, 0, mir(-1, w), mir(1, w), mu);
+                    x = 2;
                 }
-                int x = x0;
                 for (; x < w - 1; x += 2)
-                    gs_point(u, v, un, us, vn, vs, b, ru, rv, x, x - 1, x + 1, mu);
+                    gs_point(u, v, un, us, vn, vs, id, ru, rv, x, x - 1, x + 1, mu);
                 if (x == w - 1)
-                    gs_point(u, v, un, us, vn, vs, b, ru, rv, x, mir(x - 1, w), mir(x + 1, w), mu);
+                    gs_point(u, v, un, us, vn, vs, id, ru, rv, x, mir(x - 1, w), mir(x + 1, w), mu);
             }
         }
 }
 
-/* residuals into eu, ev; returns max |r| / diagonal */
-static double residual(level *L)
+/* residuals into eu, ev; with want_max, returns max |r| / diagonal (the change one
+ * Jacobi sweep would make), else 0 */
+static double residual(level *L, int want_max)
 {
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
@@ -153,19 +201,24 @@ static double residual(level *L)
 #pragma omp parallel for schedule(static) reduction(max : worst) if ((size_t)w * h > 60000)
     for (int y = 0; y < h; y++) {
         const int ym = mir(y - 1, h), yp = mir(y + 1, h);
+        const size_t o = (size_t)y * w;
+        const float *u = L->u + o, *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
+        const float *v = L->v + o, *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
+        const float *b = L->b + o, *ru = L->ru + o, *rv = L->rv + o, *id = L->id + o;
+        float *eu = L->eu + o, *ev = L->ev + o;
+        float rowmax = 0;
         for (int x = 0; x < w; x++) {
-            const int xm = mir(x - 1, w), xp = mir(x + 1, w);
-            size_t k = (size_t)y * w + x;
-            float d = L->b[k] + 4 * mu;
-            float su = L->u[(size_t)y * w + xm] + L->u[(size_t)y * w + xp] + L->u[(size_t)ym * w + x] + L->u[(size_t)yp * w + x];
-            float sv = L->v[(size_t)y * w + xm] + L->v[(size_t)y * w + xp] + L->v[(size_t)ym * w + x] + L->v[(size_t)yp * w + x];
-            float a = L->ru[k] - d * L->u[k] + mu * su, c = L->rv[k] - d * L->v[k] + mu * sv;
-            L->eu[k] = a;
-            L->ev[k] = c;
-            double q = fmax(fabs(a), fabs(c)) / d;
-            if (q > worst)
-                worst = q;
+            int xm = x > 0 ? x - 1 : mir(-1, w), xp = x + 1 < w ? x + 1 : mir(w, w);
+            float d = b[x] + 4 * mu;
+            float a = ru[x] - d * u[x] + mu * (u[xm] + u[xp] + un[x] + us[x]);
+            float c = rv[x] - d * v[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x]);
+            eu[x] = a;
+            ev[x] = c;
+            float q = (fabsf(a) > fabsf(c) ? fabsf(a) : fabsf(c)) * id[x];
+            rowmax = q > rowmax ? q : rowmax;
         }
+        if (want_max && rowmax > worst)
+            worst = rowmax;
     }
     return worst;
 }
@@ -190,25 +243,42 @@ static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw
         }
 }
 
-/* bilinear interpolation of a cell-centred coarse plane, added to the fine one */
+/* bilinear interpolation of a cell-centred coarse plane, added to the fine one: fine
+ * cell 2X takes 1/4 of coarse X-1 and 3/4 of X, cell 2X+1 3/4 of X and 1/4 of X+1 (the
+ * border clamped); index and weight tables per column keep the inner loop plain */
 static void prolong_add(const float *coarse, int cw, int ch, float *fine, int fw, int fh)
 {
+    int *xa = malloc(sizeof(int) * 2 * (size_t)fw);
+    float *tx = malloc(sizeof(float) * (size_t)fw);
+    if (!xa || !tx) {
+        free(xa);
+        free(tx);
+        return;
+    }
+    int *xb = xa + fw;
+    for (int x = 0; x < fw; x++) {
+        int X = x >> 1, lo = (x & 1) ? X : X - 1;
+        float t = (x & 1) ? 0.25f : 0.75f;
+        int a0 = lo < 0 ? 0 : lo >= cw ? cw - 1 : lo, a1 = lo + 1 >= cw ? cw - 1 : lo + 1 < 0 ? 0 : lo + 1;
+        xa[x] = a0;
+        xb[x] = a1;
+        tx[x] = t;
+    }
 #pragma omp parallel for schedule(static) if ((size_t)fw * fh > 60000)
     for (int y = 0; y < fh; y++) {
-        double cy = 0.5 * y - 0.25;
-        int y0 = (int)floor(cy);
-        float ty = (float)(cy - y0);
-        int ya = y0 < 0 ? 0 : y0 >= ch ? ch - 1 : y0, yb = y0 + 1 >= ch ? ch - 1 : (y0 + 1 < 0 ? 0 : y0 + 1);
+        int Y = y >> 1, lo = (y & 1) ? Y : Y - 1;
+        float ty = (y & 1) ? 0.25f : 0.75f;
+        int ya = lo < 0 ? 0 : lo >= ch ? ch - 1 : lo, yb = lo + 1 >= ch ? ch - 1 : lo + 1 < 0 ? 0 : lo + 1;
+        const float *ra = coarse + (size_t)ya * cw, *rb = coarse + (size_t)yb * cw;
+        float *out = fine + (size_t)y * fw;
         for (int x = 0; x < fw; x++) {
-            double cx = 0.5 * x - 0.25;
-            int x0 = (int)floor(cx);
-            float tx = (float)(cx - x0);
-            int xa = x0 < 0 ? 0 : x0 >= cw ? cw - 1 : x0, xb = x0 + 1 >= cw ? cw - 1 : (x0 + 1 < 0 ? 0 : x0 + 1);
-            float a = coarse[(size_t)ya * cw + xa] + tx * (coarse[(size_t)ya * cw + xb] - coarse[(size_t)ya * cw + xa]);
-            float b = coarse[(size_t)yb * cw + xa] + tx * (coarse[(size_t)yb * cw + xb] - coarse[(size_t)yb * cw + xa]);
-            fine[(size_t)y * fw + x] += a + ty * (b - a);
+            float a = ra[xa[x]] + tx[x] * (ra[xb[x]] - ra[xa[x]]);
+            float b = rb[xa[x]] + tx[x] * (rb[xb[x]] - rb[xa[x]]);
+            out[x] += a + ty * (b - a);
         }
     }
+    free(xa);
+    free(tx);
 }
 
 static void vcycle(level *Ls, int l, int nl)
@@ -219,7 +289,7 @@ static void vcycle(level *Ls, int l, int nl)
         return;
     }
     smooth(L, 2);
-    residual(L);
+    residual(L, 0);
     level *C = &Ls[l + 1];
     restrict_to(L->eu, L->w, L->h, C->ru, C->w, C->h);
     restrict_to(L->ev, L->w, L->h, C->rv, C->w, C->h);
@@ -259,6 +329,7 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
         L->b = sp; sp += pf;
         L->eu = sp; sp += pf;
         L->ev = sp; sp += pf;
+        L->id = sp; sp += pf;
         if (lw <= 4 || lh <= 4) {
             nl++;
             break;
@@ -285,11 +356,14 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
         }
     for (int l = 1; l < nl; l++)
         restrict_to(Ls[l - 1].b, Ls[l - 1].w, Ls[l - 1].h, Ls[l].b, Ls[l].w, Ls[l].h);
+    for (int l = 0; l < nl; l++)
+        for (size_t k = 0; k < (size_t)Ls[l].w * Ls[l].h; k++)
+            Ls[l].id[k] = 1.0f / (Ls[l].b[k] + 4 * (float)Ls[l].mu);
     int c = 0;
-    double res = residual(L0);
+    double res = residual(L0, 1);
     while (c < max_cycles && res > tol) {
         vcycle(Ls, 0, nl);
-        res = residual(L0);
+        res = residual(L0, 1);
         c++;
     }
     for (int y = 0; y < h; y++) {

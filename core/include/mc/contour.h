@@ -62,7 +62,8 @@ size_t mc_gvf_scratch_size(int w, int h);
 
 /** The same field by multigrid: the fixed point of the reference iteration solves
  *  (b + 4 mu) u - mu (sum of the 4 mirrored neighbours) = b f_x, b = |grad f|^2, and so
- *  for v; V(2,2) cycles with red-black Gauss-Seidel smoothing, cell-centred averaging
+ *  for v; V-cycles with weighted Jacobi smoothing on the large levels (vectorised) and
+ *  red-black Gauss-Seidel on the small ones, cell-centred averaging
  *  restriction, bilinear prolongation and mu / 4 per coarser level, until the residual
  *  (as defined in mc_gvf_stats) is under tol [1e-6] or max_cycles [30]. f is
  *  normalised in place, as by the reference. scratch: mc_gvf_scratch_size floats.
@@ -133,10 +134,10 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
 /** Options of mc_contour_find; zero fields take the defaults in brackets. */
 typedef struct mc_contour_params {
     int work_px;           /* [640] longest side of the working image for the mask, GVF, snake */
-    double sigma_px;       /* [1.5] Gaussian at working resolution */
+    double sigma_px;       /* [1.0] Gaussian at working resolution */
     double polish_sigma_px; /* [1.0] Gaussian of the full-resolution edge map for the polish */
     double mu;             /* [0.2] GVF regularisation (noisier images: larger) */
-    double gvf_tol;        /* [1e-5] */
+    double gvf_tol;        /* [5e-5] */
     mc_snake_params snake;
     double min_area_frac;  /* [0.005] smaller objects count as "no object" */
     double spacing_px;     /* [1.0] output spacing, input pixels */
@@ -165,6 +166,20 @@ void mc_contour_result_free(mc_contour_result *r);
  *  piece larger than min_area_frac); MC_ERR_NOMEM. */
 mc_status mc_contour_find(const mc_plane *channels, int channel_count, const mc_plane *alpha,
                           const mc_plane *background, const mc_contour_params *params, mc_contour_result *out);
+
+/** Scratch memory kept from frame to frame (live capture: no large allocation per
+ *  frame, and no fresh pages to fault in). Zero-initialise; it grows as needed; free
+ *  with mc_contour_workspace_free. Not shared between threads. */
+typedef struct mc_contour_workspace {
+    void *mem;
+    size_t cap;
+} mc_contour_workspace;
+void mc_contour_workspace_free(mc_contour_workspace *ws);
+
+/** mc_contour_find with a workspace (NULL: allocated for this call only). */
+mc_status mc_contour_find_ws(const mc_plane *channels, int channel_count, const mc_plane *alpha,
+                             const mc_plane *background, const mc_contour_params *params, mc_contour_workspace *ws,
+                             mc_contour_result *out);
 
 #ifdef __cplusplus
 }

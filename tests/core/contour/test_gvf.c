@@ -76,8 +76,10 @@ static void test_image(mc_plane *img, unsigned seed)
 static void fast_agrees_with_converged_reference(void **state)
 {
     (void)state;
-    const int sizes[2][2] = {{64, 48}, {97, 61}};
-    for (int s = 0; s < 2; s++) {
+    /* 170 x 110 puts the finest level over the smoother switch (16k cells): Jacobi there,
+     * Gauss-Seidel below; the smaller ones are Gauss-Seidel throughout */
+    const int sizes[3][2] = {{64, 48}, {97, 61}, {170, 110}};
+    for (int s = 0; s < 3; s++) {
         int w = sizes[s][0], h = sizes[s][1];
         mc_plane img = plane(w, h), f = plane(w, h), f2 = plane(w, h), u1 = plane(w, h), v1 = plane(w, h),
                  u2 = plane(w, h), v2 = plane(w, h);
