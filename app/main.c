@@ -244,17 +244,19 @@ static int cmd_contour(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
         printf("usage: morphcam contour IMAGE -o CONTOUR.csv [--overlay OVERLAY.png] [--background PLATE]\n"
-               "                        [--mu 0.2] [--work PX] [--sigma PX]\n\n"
+               "                        [--mu 0.2] [--work PX] [--sigma PX] [--debug DIR]\n\n"
                "Finds the object's closed subpixel contour: the object is the image's alpha channel when it\n"
                "has one, else what differs from the background plate (an empty-studio shot) or from the\n"
                "frame border's colour; its outline starts a GVF snake on a working image (--work, longest side,\n"
                "default 640 px), and the result is polished on the full-resolution edge map.\n"
                "CONTOUR.csv: header x,y, one point per pixel of arc length, input pixel coordinates (pixel\n"
                "centres at integers, x right, y down), closed (the first point is not repeated).\n"
+               "--debug DIR writes, at the working resolution, edge.png (the edge map), gvf.png (the field:\n"
+               "hue the direction, brightness the magnitude), mask.png (the object mask) and gvf.pfm.\n"
                "Exit 2 for a frame with no object (blank, or nothing differing from the backdrop).\n");
         return 0;
     }
-    const char *img = NULL, *out = NULL, *overlay = NULL, *plate = NULL;
+    const char *img = NULL, *out = NULL, *overlay = NULL, *plate = NULL, *debug = NULL;
     mc_contour_params cp;
     memset(&cp, 0, sizeof cp);
     for (int i = 1; i < argc; i++) {
@@ -262,6 +264,7 @@ static int cmd_contour(int argc, char **argv)
         if (!strcmp(a, "-o") && v) { out = v; i++; }
         else if (!strcmp(a, "--overlay") && v) { overlay = v; i++; }
         else if (!strcmp(a, "--background") && v) { plate = v; i++; }
+        else if (!strcmp(a, "--debug") && v) { debug = v; cp.keep_debug = 1; i++; }
         else if (!strcmp(a, "--mu") && v) {
             if (!parse_pos(v, &cp.mu) || cp.mu > 0.25)
                 return usage_error("contour", "--mu wants a value in (0, 0.25], not '%s'", v);
@@ -352,6 +355,51 @@ static int cmd_contour(int argc, char **argv)
             st = mc_canvas_save_png(cv, overlay, msg, sizeof msg);
             mc_canvas_destroy(cv);
         }
+    }
+    if (!st && debug && r.debug_edge) {
+        st = mc_io_mkdirs(debug, msg, sizeof msg);
+        int dw = r.debug_w, dh = r.debug_h;
+        size_t dn = (size_t)dw * dh;
+        float *pic = malloc(sizeof(float) * 3 * dn);
+        if (!st && pic) {
+            char path[4200];
+            const float *g1[1] = {r.debug_edge};
+            mc_canvas *cv = mc_canvas_from_planes(g1, 1, dw, dh, (size_t)dw);
+            snprintf(path, sizeof path, "%s/edge.png", debug);
+            st = cv ? mc_canvas_save_png(cv, path, msg, sizeof msg) : MC_ERR_NOMEM;
+            mc_canvas_destroy(cv);
+            const float *g2[1] = {r.debug_mask};
+            cv = mc_canvas_from_planes(g2, 1, dw, dh, (size_t)dw);
+            snprintf(path, sizeof path, "%s/mask.png", debug);
+            if (!st)
+                st = cv ? mc_canvas_save_png(cv, path, msg, sizeof msg) : MC_ERR_NOMEM;
+            mc_canvas_destroy(cv);
+            /* field as colour: hue from the direction, value from the magnitude */
+            float mmax = 1e-12f;
+            for (size_t k = 0; k < dn; k++)
+                mmax = fmaxf(mmax, hypotf(r.debug_u[k], r.debug_v[k]));
+            for (size_t k = 0; k < dn; k++) {
+                float hue = (atan2f(r.debug_v[k], r.debug_u[k]) + 3.14159265f) / (2 * 3.14159265f) * 6.0f;
+                float val = sqrtf(hypotf(r.debug_u[k], r.debug_v[k]) / mmax);
+                int hi = (int)hue % 6;
+                float fr = hue - floorf(hue), q = val * (1 - fr), t = val * fr;
+                float rgb[6][3] = {{val, t, 0}, {q, val, 0}, {0, val, t}, {0, q, val}, {t, 0, val}, {val, 0, q}};
+                for (int c = 0; c < 3; c++)
+                    pic[(size_t)c * dn + k] = rgb[hi][c];
+            }
+            const float *g3[3] = {pic, pic + dn, pic + 2 * dn};
+            cv = mc_canvas_from_planes(g3, 3, dw, dh, (size_t)dw);
+            snprintf(path, sizeof path, "%s/gvf.png", debug);
+            if (!st)
+                st = cv ? mc_canvas_save_png(cv, path, msg, sizeof msg) : MC_ERR_NOMEM;
+            mc_canvas_destroy(cv);
+            memset(pic + 2 * dn, 0, sizeof(float) * dn);
+            mc_plane P[3] = {{dw, dh, (size_t)dw, r.debug_u}, {dw, dh, (size_t)dw, r.debug_v}, {dw, dh, (size_t)dw, pic + 2 * dn}};
+            snprintf(path, sizeof path, "%s/gvf.pfm", debug);
+            if (!st)
+                st = mc_pfm_write(path, P, 3, msg, sizeof msg);
+        }
+        free(pic);
     }
     if (st) {
         fprintf(stderr, "morphcam contour: %s\n", msg);

@@ -23,6 +23,7 @@ void mc_contour_result_free(mc_contour_result *r)
     if (!r)
         return;
     free(r->xy);
+    free(r->debug_edge);
     memset(r, 0, sizeof *r);
 }
 
@@ -364,6 +365,22 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     out->ms_gvf = now_ms() - t1;
     if (st)
         goto done;
+    if (p.keep_debug) {
+        /* one block: edge, u, v, mask (the edge map was normalised by the GVF in place) */
+        out->debug_edge = malloc(sizeof(float) * 4 * n);
+        if (out->debug_edge) {
+            out->debug_w = w;
+            out->debug_h = h;
+            out->debug_u = out->debug_edge + n;
+            out->debug_v = out->debug_edge + 2 * n;
+            out->debug_mask = out->debug_edge + 3 * n;
+            memcpy(out->debug_edge, f.data, sizeof(float) * n);
+            memcpy(out->debug_u, U.data, sizeof(float) * n);
+            memcpy(out->debug_v, V.data, sizeof(float) * n);
+            for (size_t i = 0; i < n; i++)
+                out->debug_mask[i] = mask[i];
+        }
+    }
     double t2 = now_ms();
     mc_snake_params sp = p.snake;
     if (sp.spacing_px <= 0)

@@ -96,6 +96,8 @@ SAMPLE="$TOOLS/../data/samples/sedan_side.png"
 check "contour of the sample render" "$M" contour "$SAMPLE" -o sample.csv --overlay sample_overlay.png
 check "contour.csv has the x,y header and a point per pixel" sh -c 'head -1 sample.csv | grep -qx "x,y" && [ $(wc -l <sample.csv) -gt 2000 ]'
 check "overlay written" [ -s sample_overlay.png ]
+check "contour --debug" "$M" contour "$SAMPLE" -o dbg.csv --debug dbg
+check "debug pictures written" sh -c '[ -s dbg/edge.png ] && [ -s dbg/gvf.png ] && [ -s dbg/mask.png ] && [ -s dbg/gvf.pfm ]'
 check "gvf (fast)" "$M" gvf "$SAMPLE" -o field.pfm --edge-out edge.pfm
 check "gvf PFM is 3 channels of floats" node -e '
   const b = require("fs").readFileSync("field.pfm"); const h = b.toString("latin1", 0, 40).split("\n");

@@ -141,6 +141,8 @@ typedef struct mc_contour_params {
     mc_snake_params snake;
     double min_area_frac;  /* [0.005] smaller objects count as "no object" */
     double spacing_px;     /* [1.0] output spacing, input pixels */
+    int keep_debug;        /* nonzero: the result keeps the working-resolution edge map, GVF
+                              field and object mask (for --debug pictures) */
 } mc_contour_params;
 
 /** What mc_contour_find found. The contour is in input-image pixel coordinates (pixel
@@ -154,6 +156,8 @@ typedef struct mc_contour_result {
     mc_gvf_stats gvf;
     double area_frac;   /* object area / frame area */
     double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
+    int debug_w, debug_h;  /* with keep_debug: working-resolution planes, owned */
+    float *debug_edge, *debug_u, *debug_v, *debug_mask;
 } mc_contour_result;
 void mc_contour_result_free(mc_contour_result *r);
 
