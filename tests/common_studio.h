@@ -19,7 +19,7 @@
 
 typedef struct studio {
     int w, h;
-    int style;  /* 0 sedan, 1 hatchback, 2 SUV, 3 coupe */
+    int style;  /* 0 sedan, 1 hatchback, 2 SUV, 3 coupe, 4 leaf (plan view, no wheels) */
     int colour; /* 0 clay, 1 grey (differs from the backdrop in luminance only), 2 dark */
     unsigned seed;
     int shadow, specular, jpeg_quality; /* jpeg_quality 0: no JPEG */
@@ -52,6 +52,27 @@ static inline size_t studio_body(const studio *p, unsigned *seed, double *out, d
         {{60, 230}, {0, 420}, {100, 680}, {1700, 860}, {2400, 1300}, {3100, 1280}, {4300, 900}, {4480, 880}, {4450, 300}, {-1, -1}}};
     static const double Ls[4] = {4700, 4200, 4800, 4500}, wx[4][2] = {{950, 3750}, {850, 3400}, {1000, 3900}, {980, 3600}};
     static const double rt[4] = {330, 320, 380, 320}, ra[4] = {360, 350, 410, 345}, sill[4] = {240, 250, 380, 220};
+    if (p->style == 4) {
+        /* a leaf blade: ovate with an acuminate tip, slightly asymmetric, tilted */
+        double Lp = 0.62 * p->w, cx = 0.2 * p->w + 0.04 * p->w * studio_rand(seed), cy = 0.5 * p->h;
+        double tilt = 0.15 * (studio_rand(seed) - 0.5), wmax = 0.22 * Lp * (0.9 + 0.2 * studio_rand(seed));
+        size_t k = 0;
+        for (int side = 0; side < 2; side++)
+            for (int i = 0; i <= 200; i++) {
+                double u = side ? 1 - i / 200.0 : i / 200.0;
+                double hw = u <= 0 || u >= 1 ? 0 : wmax * pow(sin(M_PI * pow(u, 0.75)), 0.85) * (1 - 0.25 * u);
+                double x = u * Lp, y = (side ? -1 : 1) * hw * (side ? 0.95 : 1.0);
+                out[2 * k] = cx + x * cos(tilt) - y * sin(tilt);
+                out[2 * k + 1] = cy + x * sin(tilt) + y * cos(tilt);
+                k++;
+            }
+        for (int wi = 0; wi < 2; wi++)
+            wheel[wi][0] = wheel[wi][1] = wheel[wi][2] = 0;
+        *scale = 1;
+        *x0 = cx;
+        *ground = cy;
+        return k;
+    }
     int st = p->style & 3;
     double L = Ls[st];
     *scale = 0.78 * p->w / L;
@@ -132,17 +153,18 @@ static inline int studio_render(const studio *p, studio_frame *f)
     memset(f, 0, sizeof *f);
     unsigned seed = p->seed * 2654435761u + 17;
     int W = p->w, H = p->h;
-    f->body = malloc(sizeof(double) * 2 * 512);
+    f->body = malloc(sizeof(double) * 2 * 1024);
     double ground, scale, x0;
     f->body_n = studio_body(p, &seed, f->body, f->wheel, &ground, &scale, &x0);
-    f->arch_r = f->wheel[0][2] * 1.09;
+    f->arch_r = f->wheel[0][2] * 1.09; /* 0 for a leaf: no wheel wells */
     f->rgb = malloc(sizeof(float) * 3 * (size_t)W * H);
     if (!f->body || !f->rgb)
         return 0;
     static const float colours[3][3] = {{0.80f, 0.46f, 0.22f}, {0.50f, 0.50f, 0.52f}, {0.10f, 0.10f, 0.12f}};
+    static const float leaf_c[3] = {0.24f, 0.52f, 0.16f};
     float body_c[3];
     for (int k = 0; k < 3; k++)
-        body_c[k] = colours[p->colour % 3][k] * (float)(0.92 + 0.16 * studio_rand(&seed));
+        body_c[k] = (p->style == 4 ? leaf_c[k] : colours[p->colour % 3][k]) * (float)(0.92 + 0.16 * studio_rand(&seed));
     double bmin = 1e30, bmax = -1e30, xl = 1e30, xr = -1e30;
     for (size_t i = 0; i < f->body_n; i++) {
         bmin = fmin(bmin, f->body[2 * i + 1]);

@@ -1,7 +1,7 @@
 /* Frame to contour on generated studio frames with exact ground truth (1280 x 720,
  * blur 0.7 px, noise 0.8 %, JPEG 90): the issue's floor (mean < 0.5 px, 95th
  * percentile < 1 px, max < 3 px) on clay and dark bodies of four styles for several
- * seeds; grey bodies (luminance contrast only) meet the mean and 95th percentile, while
+ * seeds, and on leaves (a green blade, plan view); grey bodies (luminance contrast only) meet the mean and 95th percentile, while
  * their sharp corners can still be cut (recorded in the issue note, not hidden here).
  * With a specular band the floor holds for clay and dark (the mask is closed when the
  * band cuts it in two).
@@ -15,7 +15,7 @@
 
 #include "../../common_studio.h"
 
-static const char *const style_name[4] = {"sedan", "hatchback", "SUV", "coupe"};
+static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
 
 static studio_score run_frame(int style, int colour, unsigned seed, int specular, int *ok)
@@ -38,7 +38,8 @@ static studio_score run_frame(int style, int colour, unsigned seed, int specular
     }
     sc = studio_compare(&f, r.xy, r.count);
     print_message("%-9s %-4s seed %2u%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
-                  colour_name[colour], seed, specular ? " specular" : "", sc.mean, sc.p95, sc.max, r.count);
+                  style == 4 ? "green" : colour_name[colour], seed, specular ? " specular" : "", sc.mean, sc.p95, sc.max,
+                  r.count);
     mc_contour_result_free(&r);
     studio_free(&f);
     return sc;
@@ -80,6 +81,19 @@ static void clean_frames_meet_the_floor(void **state)
                 assert_true(sc.p95 < 1.0);
                 assert_true(sc.max < 3.0);
             }
+}
+
+static void leaves(void **state)
+{
+    (void)state;
+    for (unsigned seed = 1; seed <= 4; seed++) {
+        int ok;
+        studio_score sc = run(4, 0, 40u + seed, &ok);
+        assert_true(ok);
+        assert_true(sc.mean < 0.5);
+        assert_true(sc.p95 < 1.0);
+        assert_true(sc.max < 3.0);
+    }
 }
 
 static void grey_bodies_mean_and_p95(void **state)
@@ -149,7 +163,7 @@ static void bad_frames(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor),
+    const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
                                        cmocka_unit_test(grey_bodies_mean_and_p95), cmocka_unit_test(specular_band),
                                        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
