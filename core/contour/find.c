@@ -212,7 +212,6 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                         scratch[k] = r[w - 1 - k];
                     row_r[(size_t)c * h + y] = select_kth(scratch, (size_t)mw, (size_t)mw / 2);
                 }
-                (void)0;
             }
             /* a row whose margins disagree strongly has the object at one of them (a
              * bumper reaching the frame's edge): that one takes the other's colour; the
