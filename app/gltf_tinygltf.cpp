@@ -123,6 +123,8 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
         elems[p].push_back(e);
     }
     std::vector<int32_t> remap(m->node_count, -1);
+    // where each node first appears (primitive, vertex): node sets are kept by it
+    std::vector<int32_t> first_prim(m->node_count, -1), first_vert(m->node_count, -1);
     for (size_t p = 0; p < part_ids.size(); p++) {
         if (elems[p].empty())
             continue;
@@ -138,6 +140,10 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
                 size_t n = (size_t)c[k];
                 if (remap[n] < 0) {
                     remap[n] = (int32_t)used.size();
+                    if (first_prim[n] < 0) {
+                        first_prim[n] = (int32_t)gm.primitives.size();
+                        first_vert[n] = remap[n];
+                    }
                     used.push_back(n);
                     float g[3];
                     to_gltf(m->xyz + 3 * n, g);
@@ -231,6 +237,25 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
         set_message(msg, cap, "the mesh has no shell elements to draw");
         return MC_ERR_INVALID_ARG;
     }
+    if (m->set_count) {
+        // node sets as [primitive, vertex, primitive, vertex, ...] in the mesh's extras
+        tinygltf::Value::Object sets;
+        for (size_t k = 0; k < m->set_count; k++) {
+            const mc_node_set *ns = &m->sets[k];
+            tinygltf::Value::Array pairs;
+            for (size_t q = 0; q < ns->count; q++) {
+                size_t n = ns->nodes[q];
+                if (first_prim[n] < 0)
+                    continue; // a node no shell uses
+                pairs.push_back(tinygltf::Value(first_prim[n]));
+                pairs.push_back(tinygltf::Value(first_vert[n]));
+            }
+            sets[ns->name] = tinygltf::Value(std::move(pairs));
+        }
+        tinygltf::Value::Object me;
+        me["morphcam_node_sets"] = tinygltf::Value(std::move(sets));
+        gm.extras = tinygltf::Value(std::move(me));
+    }
     tinygltf::Buffer buf;
     align4(bin);
     buf.data = std::move(bin);
@@ -299,6 +324,7 @@ struct reader {
     mc_mesh *m;
     int64_t next_part = 1, next_elem = 1;
     std::string err;
+    std::vector<char> mesh_done; // node sets are read from a mesh's first instance only
 };
 
 bool read_accessor_vec3(const tinygltf::Model &g, int ai, std::vector<double> &out, std::string &err)
@@ -368,6 +394,7 @@ bool visit(reader &r, int ni, const double *parent, int depth)
     if (n.mesh >= 0) {
         if (n.mesh >= (int)r.g.meshes.size()) { r.err = "bad mesh index"; return false; }
         const auto &gm = r.g.meshes[n.mesh];
+        std::vector<long> prim_base(gm.primitives.size(), -1);
         for (size_t pi = 0; pi < gm.primitives.size(); pi++) {
             const auto &pr = gm.primitives[pi];
             if (pr.mode != TINYGLTF_MODE_TRIANGLES && pr.mode != -1)
@@ -380,6 +407,7 @@ bool visit(reader &r, int ni, const double *parent, int depth)
             if (!read_accessor_vec3(r.g, it->second, pos, r.err) || !read_indices(r.g, pr.indices, pos.size() / 3, idx, r.err))
                 return false;
             size_t base = r.m->node_count;
+            prim_base[pi] = (long)base;
             for (size_t v = 0; v < pos.size() / 3; v++) {
                 const double *x = &pos[3 * v];
                 double w[3];
@@ -399,6 +427,32 @@ bool visit(reader &r, int ni, const double *parent, int depth)
                 int64_t t[3] = {(int64_t)(base + idx[i]), (int64_t)(base + idx[i + 1]), (int64_t)(base + idx[i + 2])};
                 if (mc_mesh_add_elem(r.m, r.next_elem++, MC_ELEM_TRIA3, part, t))
                     return false;
+            }
+        }
+        if (r.mesh_done.size() < r.g.meshes.size())
+            r.mesh_done.resize(r.g.meshes.size(), 0);
+        if (!r.mesh_done[n.mesh] && gm.extras.Has("morphcam_node_sets") && gm.extras.Get("morphcam_node_sets").IsObject()) {
+            r.mesh_done[n.mesh] = 1;
+            const tinygltf::Value &sets = gm.extras.Get("morphcam_node_sets");
+            for (const auto &key : sets.Keys()) {
+                const tinygltf::Value &pairs = sets.Get(key);
+                if (!pairs.IsArray() || key.size() >= MC_NAME_MAX)
+                    continue;
+                std::vector<size_t> nodes;
+                for (size_t q = 0; q + 1 < pairs.ArrayLen(); q += 2) {
+                    const tinygltf::Value &a = pairs.Get((int)q), &b = pairs.Get((int)q + 1);
+                    if (!a.IsInt() || !b.IsInt())
+                        continue;
+                    int p = a.Get<int>(), v = b.Get<int>();
+                    if (p < 0 || p >= (int)prim_base.size() || prim_base[p] < 0 || v < 0)
+                        continue;
+                    size_t idx = (size_t)prim_base[p] + (size_t)v;
+                    size_t end = p + 1 < (int)prim_base.size() && prim_base[p + 1] >= 0 ? (size_t)prim_base[p + 1]
+                                                                                      : r.m->node_count;
+                    if (idx < end)
+                        nodes.push_back(idx);
+                }
+                mc_mesh_add_set(r.m, (int64_t)r.m->set_count + 1, key.c_str(), nodes.data(), nodes.size());
             }
         }
     }
@@ -447,7 +501,7 @@ extern "C" mc_status mc_gltf_read(const unsigned char *data, size_t len, const c
             set_message(message, message_cap, err.empty() ? "not a glTF file" : err);
             return MC_ERR_FORMAT;
         }
-        reader r{g, out, 1, 1, std::string()};
+        reader r{g, out, 1, 1, std::string(), {}};
         double id[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
         std::vector<int> roots;
         if (!g.scenes.empty()) {

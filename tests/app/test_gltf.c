@@ -38,6 +38,15 @@ static void sedan_round_trip(void **state)
         memset(&r, 0, sizeof r);
         assert_int_equal(mc_gltf_read((const unsigned char *)b.data, b.len, "", &r, msg, sizeof msg), MC_OK);
         assert_int_equal(r.part_count, m.part_count);
+        /* the feature codes come back as node sets, at the same places */
+        assert_int_equal(r.set_count, m.set_count);
+        for (size_t k = 0; k < m.set_count; k++) {
+            long j = mc_mesh_find_set(&r, m.sets[k].name);
+            assert_true(j >= 0);
+            assert_int_equal(r.sets[j].count, m.sets[k].count);
+            const double *a = m.xyz + 3 * m.sets[k].nodes[0], *b = r.xyz + 3 * r.sets[j].nodes[0];
+            assert_true(fabs(b[0] - a[0] * 1e-3) < 1e-6 && fabs(b[1] - a[2] * 1e-3) < 1e-6);
+        }
         double a0[3], a1[3], b0[3], b1[3];
         mc_mesh_bounds(&m, a0, a1);
         mc_mesh_bounds(&r, b0, b1);
