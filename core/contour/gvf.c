@@ -91,6 +91,8 @@ typedef struct level {
     double mu;
     float *u, *v, *ru, *rv, *b, *eu, *ev; /* solution, right-hand sides, coefficient, residuals */
     float *id;                            /* 1 / (b + 4 mu) */
+    int *xa, *xb;                         /* prolongation from the next coarser level: */
+    float *tx;                            /* columns and weights, computed once */
 } level;
 
 #define MAX_LEVELS 16
@@ -102,7 +104,7 @@ size_t mc_gvf_scratch_size(int w, int h)
     size_t total = 0;
     int lw = w, lh = h;
     for (int l = 0; l < MAX_LEVELS; l++) {
-        total += 8 * plane_floats(lw, lh);
+        total += 8 * plane_floats(lw, lh) + 3 * (((size_t)lw + 15) & ~(size_t)15);
         if (lw <= 4 || lh <= 4)
             break;
         lw = (lw + 1) / 2;
@@ -246,24 +248,21 @@ static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw
 /* bilinear interpolation of a cell-centred coarse plane, added to the fine one: fine
  * cell 2X takes 1/4 of coarse X-1 and 3/4 of X, cell 2X+1 3/4 of X and 1/4 of X+1 (the
  * border clamped); index and weight tables per column keep the inner loop plain */
-static void prolong_add(const float *coarse, int cw, int ch, float *fine, int fw, int fh)
+static void prolong_tables(level *L, int cw)
 {
-    int *xa = malloc(sizeof(int) * 2 * (size_t)fw);
-    float *tx = malloc(sizeof(float) * (size_t)fw);
-    if (!xa || !tx) {
-        free(xa);
-        free(tx);
-        return;
-    }
-    int *xb = xa + fw;
-    for (int x = 0; x < fw; x++) {
+    for (int x = 0; x < L->w; x++) {
         int X = x >> 1, lo = (x & 1) ? X : X - 1;
-        float t = (x & 1) ? 0.25f : 0.75f;
-        int a0 = lo < 0 ? 0 : lo >= cw ? cw - 1 : lo, a1 = lo + 1 >= cw ? cw - 1 : lo + 1 < 0 ? 0 : lo + 1;
-        xa[x] = a0;
-        xb[x] = a1;
-        tx[x] = t;
+        L->xa[x] = lo < 0 ? 0 : lo >= cw ? cw - 1 : lo;
+        L->xb[x] = lo + 1 >= cw ? cw - 1 : lo + 1 < 0 ? 0 : lo + 1;
+        L->tx[x] = (x & 1) ? 0.25f : 0.75f;
     }
+}
+
+static void prolong_add(const level *L, const float *coarse, int cw, int ch, float *fine, int fw, int fh)
+{
+    const int *xa = L->xa, *xb = L->xb;
+    const float *tx = L->tx;
+    (void)cw;
 #pragma omp parallel for schedule(static) if ((size_t)fw * fh > 60000)
     for (int y = 0; y < fh; y++) {
         int Y = y >> 1, lo = (y & 1) ? Y : Y - 1;
@@ -277,8 +276,6 @@ static void prolong_add(const float *coarse, int cw, int ch, float *fine, int fw
             out[x] += a + ty * (b - a);
         }
     }
-    free(xa);
-    free(tx);
 }
 
 static void vcycle(level *Ls, int l, int nl)
@@ -296,8 +293,8 @@ static void vcycle(level *Ls, int l, int nl)
     memset(C->u, 0, sizeof(float) * (size_t)C->w * C->h);
     memset(C->v, 0, sizeof(float) * (size_t)C->w * C->h);
     vcycle(Ls, l + 1, nl);
-    prolong_add(C->u, C->w, C->h, L->u, L->w, L->h);
-    prolong_add(C->v, C->w, C->h, L->v, L->w, L->h);
+    prolong_add(L, C->u, C->w, C->h, L->u, L->w, L->h);
+    prolong_add(L, C->v, C->w, C->h, L->v, L->w, L->h);
     smooth(L, 2);
 }
 
@@ -330,6 +327,10 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
         L->eu = sp; sp += pf;
         L->ev = sp; sp += pf;
         L->id = sp; sp += pf;
+        size_t tf = ((size_t)lw + 15) & ~(size_t)15; /* ints and floats are both 4 bytes */
+        L->xa = (int *)sp; sp += tf;
+        L->xb = (int *)sp; sp += tf;
+        L->tx = sp; sp += tf;
         if (lw <= 4 || lh <= 4) {
             nl++;
             break;
@@ -356,9 +357,12 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
         }
     for (int l = 1; l < nl; l++)
         restrict_to(Ls[l - 1].b, Ls[l - 1].w, Ls[l - 1].h, Ls[l].b, Ls[l].w, Ls[l].h);
-    for (int l = 0; l < nl; l++)
+    for (int l = 0; l < nl; l++) {
         for (size_t k = 0; k < (size_t)Ls[l].w * Ls[l].h; k++)
             Ls[l].id[k] = 1.0f / (Ls[l].b[k] + 4 * (float)Ls[l].mu);
+        if (l + 1 < nl)
+            prolong_tables(&Ls[l], Ls[l + 1].w);
+    }
     int c = 0;
     double res = residual(L0, 1);
     while (c < max_cycles && res > tol) {
