@@ -127,7 +127,6 @@ extern "C" mc_status mc_pfm_read(const char *path, mc_plane *out, char *msg, siz
         return st;
     int nc = 0, w = 0, h = 0, pos = 0;
     double scale = 0;
-    char kind[3] = {0};
     if (len > 2 && b[0] == 'P' && (b[1] == 'F' || b[1] == 'f'))
         nc = b[1] == 'F' ? 3 : 1;
     if (!nc || std::sscanf((const char *)b + 2, " %d %d %lf%n", &w, &h, &scale, &pos) != 3 || w <= 0 || h <= 0 ||
@@ -136,7 +135,6 @@ extern "C" mc_status mc_pfm_read(const char *path, mc_plane *out, char *msg, siz
         std::snprintf(msg, cap, "%s:1: not a Portable Float Map header (PF or Pf, width height, scale)", path);
         return MC_ERR_FORMAT;
     }
-    (void)kind;
     size_t off = 2 + (size_t)pos + 1; // one whitespace byte after the scale
     size_t need = sizeof(float) * (size_t)nc * w * h;
     if (off > len || len - off < need) {

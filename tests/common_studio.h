@@ -51,7 +51,8 @@ static inline size_t studio_body(const studio *p, unsigned *seed, double *out, d
         {{40, 350}, {0, 600}, {100, 950}, {1500, 1120}, {2100, 1780}, {4300, 1760}, {4780, 1300}, {4760, 400}, {-1, -1}},
         {{60, 230}, {0, 420}, {100, 680}, {1700, 860}, {2400, 1300}, {3100, 1280}, {4300, 900}, {4480, 880}, {4450, 300}, {-1, -1}}};
     static const double Ls[4] = {4700, 4200, 4800, 4500}, wx[4][2] = {{950, 3750}, {850, 3400}, {1000, 3900}, {980, 3600}};
-    static const double rt[4] = {330, 320, 380, 320}, ra[4] = {360, 350, 410, 345}, sill[4] = {240, 250, 380, 220};
+    static const double rt[4] = {330, 320, 380, 320}, sill[4] = {240, 250, 380, 220};
+    static const double well[4] = {560, 550, 610, 545}; /* sill overhang past the wheel's centre */
     if (p->style == 4) {
         /* a leaf blade: ovate with an acuminate tip, slightly asymmetric, tilted */
         double Lp = 0.62 * p->w, cx = 0.2 * p->w + 0.04 * p->w * studio_rand(seed), cy = 0.5 * p->h;
@@ -119,13 +120,12 @@ static inline size_t studio_body(const studio *p, unsigned *seed, double *out, d
         wheel[wi][1] = *ground - *scale * zc;
         wheel[wi][2] = *scale * rt[st];
     }
-    out[2 * k] = *x0 + *scale * (wx[st][1] + ra[st] + 200);
+    out[2 * k] = *x0 + *scale * (wx[st][1] + well[st]);
     out[2 * k + 1] = *ground - *scale * sill[st];
     k++;
-    out[2 * k] = *x0 + *scale * (wx[st][0] - ra[st] - 150);
+    out[2 * k] = *x0 + *scale * (wx[st][0] - well[st] + 50);
     out[2 * k + 1] = *ground - *scale * sill[st];
     k++;
-    (void)ra;
     return k;
 }
 

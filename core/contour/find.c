@@ -151,7 +151,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     /* the large buffers come from one workspace block */
     mc_contour_workspace local = {NULL, 0}, *ws = ws_in ? ws_in : &local;
     size_t need = 64 * 12 + sizeof(float) * n * (size_t)(2 * nc + 5) + 3 * n + sizeof(int) * 2 * n +
-                  sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 2 * N + sizeof(float) * N * (size_t)nc;
+                  sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 2 * N + sizeof(float) * N * (size_t)nc +
+                  sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w);
     double *poly = NULL, *res = NULL;
     if (ws->cap < need) {
         free(ws->mem);
@@ -170,6 +171,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     float *gs = carve(&wp, sizeof(float) * mc_gvf_scratch_size(w, h));
     float *full = carve(&wp, sizeof(float) * 2 * N);
     float *accw = carve(&wp, sizeof(float) * N * (size_t)nc);
+    float *rowtab = carve(&wp, sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w)); /* backdrop model */
     mc_plane wc[4], wb[4], f = {w, h, (size_t)w, buf + 2 * nc * n}, D = {w, h, (size_t)w, buf + (2 * nc + 1) * n},
                             U = {w, h, (size_t)w, buf + (2 * nc + 2) * n}, V = {w, h, (size_t)w, buf + (2 * nc + 3) * n};
     float *scratch = buf + (2 * nc + 4) * n;
@@ -192,15 +194,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
          * between the median colours of its left and right margins, plus an x profile
          * (vignetting) from the top and bottom bands' residuals, smoothed. */
         int mw = w / 25 > 2 ? w / 25 : 2, mh = h / 25 > 2 ? h / 25 : 2;
-        float *row_l = malloc(sizeof(float) * (size_t)h * nc), *row_r = malloc(sizeof(float) * (size_t)h * nc);
-        float *colp = malloc(sizeof(float) * (size_t)w * nc);
-        if (!row_l || !row_r || !colp) {
-            free(row_l);
-            free(row_r);
-            free(colp);
-            st = MC_ERR_NOMEM;
-            goto done;
-        }
+        float *row_l = rowtab, *row_r = rowtab + (size_t)h * nc, *colp = rowtab + 2 * (size_t)h * nc;
         if (!bg) {
             for (int c = 0; c < nc; c++) {
                 for (int y = 0; y < h; y++) {
@@ -285,9 +279,6 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 if (D.data[i] > dmax)
                     dmax = D.data[i];
             }
-        free(row_l);
-        free(row_r);
-        free(colp);
         if (dmax < 0.03f) { /* nothing differs from the backdrop by 3 % */
             st = MC_ERR_NUMERIC;
             goto done;

@@ -262,7 +262,6 @@ static void prolong_add(const level *L, const float *coarse, int cw, int ch, flo
 {
     const int *xa = L->xa, *xb = L->xb;
     const float *tx = L->tx;
-    (void)cw;
 #pragma omp parallel for schedule(static) if ((size_t)fw * fh > 60000)
     for (int y = 0; y < fh; y++) {
         int Y = y >> 1, lo = (y & 1) ? Y : Y - 1;

@@ -12,9 +12,10 @@
  * Woodbury correction for the six wrap-around entries ---- */
 
 typedef struct penta {
-    size_t n;
+    size_t n, cap;
     double *band; /* n x 5, offsets -2..2, LU in place */
     double *Z;    /* n x 4: B^-1 U */
+    double *col;  /* n: a column being solved */
     double C[4][4], Kinv[4][4];
 } penta;
 
@@ -74,11 +75,19 @@ static int invert4(double A[4][4], double R[4][4])
 /* (I + tau A) with A's row [beta, -alpha - 4 beta, 2 alpha + 6 beta, ...] */
 static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
 {
+    /* the buffers are kept between factorisations and grown when the contour grows */
+    if (n > P->cap) {
+        free(P->band);
+        free(P->Z);
+        free(P->col);
+        P->band = malloc(5 * n * sizeof *P->band);
+        P->Z = malloc(4 * n * sizeof *P->Z);
+        P->col = malloc(n * sizeof *P->col);
+        P->cap = P->band && P->Z && P->col ? n : 0;
+        if (!P->cap)
+            return 0;
+    }
     P->n = n;
-    P->band = malloc(5 * n * sizeof *P->band);
-    P->Z = malloc(4 * n * sizeof *P->Z);
-    if (!P->band || !P->Z)
-        return 0;
     for (size_t i = 0; i < n; i++) {
         double *r = P->band + 5 * i;
         r[0] = i >= 2 ? d2 : 0;
@@ -109,9 +118,7 @@ static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
     P->C[3][0] = d1;
     P->C[3][1] = d2;
     const size_t idx[4] = {0, 1, n - 2, n - 1};
-    double *col = malloc(n * sizeof *col);
-    if (!col)
-        return 0;
+    double *col = P->col;
     for (int c = 0; c < 4; c++) {
         memset(col, 0, n * sizeof *col);
         col[idx[c]] = 1;
@@ -119,7 +126,6 @@ static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
         for (size_t i = 0; i < n; i++)
             P->Z[4 * i + c] = col[i];
     }
-    free(col);
     double K[4][4];
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {
@@ -155,6 +161,7 @@ static void penta_free(penta *P)
 {
     free(P->band);
     free(P->Z);
+    free(P->col);
     memset(P, 0, sizeof *P);
 }
 
@@ -292,7 +299,6 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
             Y[i] = tmp[2 * i + 1];
         }
         memcpy(prev, tmp, 2 * n * sizeof *tmp);
-        penta_free(&P);
         if (!penta_factor(&P, n, d0, d1, d2)) {
             st = MC_ERR_NUMERIC;
             break;

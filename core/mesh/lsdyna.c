@@ -347,9 +347,8 @@ static mc_status shell_card(reader *r, const mc_line *ln, block *b)
     return st ? st : mc_mesh_add_elem(r->m, v[0], t, v[1], nodes);
 }
 
-static mc_status solid_nodes(reader *r, const mc_line *ln, int64_t eid, int64_t pid, const int64_t *n8)
+static mc_status solid_nodes(reader *r, int64_t eid, int64_t pid, const int64_t *n8)
 {
-    (void)ln;
     mc_elem_type t;
     int64_t nodes[8];
     if (n8[3] == n8[4] && n8[4] == n8[5] && n8[5] == n8[6] && n8[6] == n8[7]) {
@@ -395,7 +394,7 @@ static mc_status solid_card(reader *r, const mc_line *ln, block *b)
         int64_t eid = b->pending_elem;
         b->pending_elem = 0;
         b->skip = b->solid_extra;
-        return solid_nodes(r, ln, eid, b->pending_pid, v);
+        return solid_nodes(r, eid, b->pending_pid, v);
     }
     if (present <= 2 || b->long_fmt) {
         b->pending_elem = v[0];
@@ -410,7 +409,7 @@ static mc_status solid_card(reader *r, const mc_line *ln, block *b)
     for (int i = 6; i < 10; i++)
         if (!v[i])
             v[i] = v[5];
-    return solid_nodes(r, ln, v[0], v[1], v + 2);
+    return solid_nodes(r, v[0], v[1], v + 2);
 }
 
 static mc_status part_card(reader *r, const mc_line *ln, block *b)

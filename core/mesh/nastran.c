@@ -102,12 +102,9 @@ static int add_line_fields(ncard *c, const mc_line *ln, size_t n, int free_fmt, 
          * are recorded as free tokens, one column short so a new value never spills */
         size_t col = 0, i = 0;
         int fieldw = large ? 16 : 8;
-        /* skip the name field */
-        size_t starts[12];
         const char *tp[12];
         size_t tn[12];
         int nf = 0;
-        (void)starts;
         while (i < n && nf < 10) {
             size_t fstart = col;
             int idx = (int)(fstart < 8 ? 0 : 1 + (fstart - 8) / (size_t)fieldw);

@@ -230,19 +230,17 @@ static mc_status build_body(const mc_sedan_params *in, body *b)
         a0 += 2 * M_PI;
     double sweep = atan2(dz, dx) - a0; /* negative: clockwise, over the wheel */
     path *B = &b->bottom;
-    path_line(B, q0, faf);
+    /* pins: Q(0), then per arch its front end, top and rear end, then Q(end) */
+    const double *starts[2] = {q0, far_}, *ends[2] = {faf, raf};
     b->bottom_pin_s[0] = 0;
-    b->bottom_pin_s[1] = B->total;
-    path_arc(B, b->arch_c[0], b->arch_r, a0, 0.5 * sweep);
-    b->bottom_pin_s[2] = B->total;
-    path_arc(B, b->arch_c[0], b->arch_r, a0 + 0.5 * sweep, 0.5 * sweep);
-    b->bottom_pin_s[3] = B->total;
-    path_line(B, far_, raf);
-    b->bottom_pin_s[4] = B->total;
-    path_arc(B, b->arch_c[1], b->arch_r, a0, 0.5 * sweep);
-    b->bottom_pin_s[5] = B->total;
-    path_arc(B, b->arch_c[1], b->arch_r, a0 + 0.5 * sweep, 0.5 * sweep);
-    b->bottom_pin_s[6] = B->total;
+    for (int a = 0; a < 2; a++) {
+        path_line(B, starts[a], ends[a]);
+        b->bottom_pin_s[3 * a + 1] = B->total;
+        path_arc(B, b->arch_c[a], b->arch_r, a0, 0.5 * sweep);
+        b->bottom_pin_s[3 * a + 2] = B->total;
+        path_arc(B, b->arch_c[a], b->arch_r, a0 + 0.5 * sweep, 0.5 * sweep);
+        b->bottom_pin_s[3 * a + 3] = B->total;
+    }
     path_line(B, rar, qe);
     b->bottom_pin_s[7] = B->total;
     b->arch_end_x[0][0] = faf[0];

@@ -65,7 +65,6 @@ static void sedan_default(void **state)
                   "%.2f, smallest angle %.1f deg\n",
                   m.node_count, m.elem_count, q[m.part_count].warn, q[m.part_count].error, q[m.part_count].max_aspect,
                   q[m.part_count].min_angle_deg);
-    (void)all;
     free(q);
     mc_mesh_free(&m);
 }
