@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -125,9 +126,14 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
     std::vector<int32_t> remap(m->node_count, -1);
     // where each node first appears (primitive, vertex): node sets are kept by it
     std::vector<int32_t> first_prim(m->node_count, -1), first_vert(m->node_count, -1);
+    // parts named wheel_* become their own meshes and nodes (a pivot at the hub)
+    std::vector<tinygltf::Mesh> wheel_meshes;
+    std::vector<std::array<double, 3>> wheel_centres;
     for (size_t p = 0; p < part_ids.size(); p++) {
         if (elems[p].empty())
             continue;
+        long pk = mc_mesh_find_part(m, part_ids[p]);
+        bool wheel = pk >= 0 && std::strncmp(m->parts[pk].name, "wheel_", 6) == 0;
         std::vector<float> pos, nrm;
         std::vector<uint32_t> idx;
         std::vector<size_t> used;
@@ -140,7 +146,7 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
                 size_t n = (size_t)c[k];
                 if (remap[n] < 0) {
                     remap[n] = (int32_t)used.size();
-                    if (first_prim[n] < 0) {
+                    if (first_prim[n] < 0 && !wheel) {
                         first_prim[n] = (int32_t)gm.primitives.size();
                         first_vert[n] = remap[n];
                     }
@@ -158,6 +164,20 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
         }
         for (size_t n : used)
             remap[n] = -1;
+        std::array<double, 3> centre = {0, 0, 0};
+        if (wheel) { // vertices relative to the bounding box's centre, the node's translation
+            float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+            for (size_t i = 0; i < pos.size(); i += 3)
+                for (int k = 0; k < 3; k++) {
+                    lo[k] = std::fmin(lo[k], pos[i + k]);
+                    hi[k] = std::fmax(hi[k], pos[i + k]);
+                }
+            for (int k = 0; k < 3; k++)
+                centre[k] = 0.5 * ((double)lo[k] + (double)hi[k]);
+            for (size_t i = 0; i < pos.size(); i += 3)
+                for (int k = 0; k < 3; k++)
+                    pos[i + k] = (float)((double)pos[i + k] - centre[k]);
+        }
         // area-weighted vertex normals within the part
         std::vector<double> acc(pos.size(), 0.0);
         for (size_t i = 0; i + 2 < idx.size(); i += 3) {
@@ -231,9 +251,17 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
         std::string pname = (k >= 0 && m->parts[k].name[0]) ? m->parts[k].name : "part_" + std::to_string(part_ids[p]);
         pe["part_name"] = tinygltf::Value(pname);
         prim.extras = tinygltf::Value(std::move(pe));
-        gm.primitives.push_back(prim);
+        if (wheel) {
+            tinygltf::Mesh wm;
+            wm.name = pname;
+            wm.primitives.push_back(prim);
+            wheel_meshes.push_back(std::move(wm));
+            wheel_centres.push_back(centre);
+        } else {
+            gm.primitives.push_back(prim);
+        }
     }
-    if (gm.primitives.empty()) {
+    if (gm.primitives.empty() && wheel_meshes.empty()) {
         set_message(msg, cap, "the mesh has no shell elements to draw");
         return MC_ERR_INVALID_ARG;
     }
@@ -260,14 +288,25 @@ mc_status write_impl(const mc_mesh *m, const mc_gltf_write_options *opt, mc_buf 
     align4(bin);
     buf.data = std::move(bin);
     model.buffers.push_back(std::move(buf));
-    model.meshes.push_back(gm);
-    tinygltf::Node node;
-    node.name = "body";
-    node.mesh = 0;
-    model.nodes.push_back(node);
     tinygltf::Scene scene;
     scene.name = "morphcam";
-    scene.nodes.push_back(0);
+    if (!gm.primitives.empty()) {
+        model.meshes.push_back(gm);
+        tinygltf::Node node;
+        node.name = "body";
+        node.mesh = 0;
+        model.nodes.push_back(node);
+        scene.nodes.push_back(0);
+    }
+    for (size_t w = 0; w < wheel_meshes.size(); w++) {
+        tinygltf::Node node;
+        node.name = wheel_meshes[w].name;
+        node.mesh = (int)model.meshes.size();
+        node.translation = {wheel_centres[w][0], wheel_centres[w][1], wheel_centres[w][2]};
+        model.meshes.push_back(std::move(wheel_meshes[w]));
+        scene.nodes.push_back((int)model.nodes.size());
+        model.nodes.push_back(node);
+    }
     model.scenes.push_back(scene);
     model.defaultScene = 0;
     std::ostringstream os;

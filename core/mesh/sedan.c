@@ -431,11 +431,81 @@ static int obtuse_corner(const double *xyz, const int64_t *q)
 /* part ids */
 enum {
     PART_FRONT_BUMPER = 1, PART_HOOD, PART_WINDSHIELD, PART_ROOF, PART_BACKLIGHT, PART_DECK_LID, PART_REAR_BUMPER,
-    PART_FRONT_FENDER, PART_FRONT_DOOR, PART_REAR_DOOR, PART_REAR_QUARTER, PART_GREENHOUSE
+    PART_FRONT_FENDER, PART_FRONT_DOOR, PART_REAR_DOOR, PART_REAR_QUARTER, PART_GREENHOUSE, PART_WHEEL_FL,
+    PART_WHEEL_FR, PART_WHEEL_RL, PART_WHEEL_RR
 };
 static const char *const part_names[] = {"", "front_bumper", "hood", "windshield", "roof", "backlight", "deck_lid",
                                          "rear_bumper", "front_fender", "front_door", "rear_door", "rear_quarter",
-                                         "greenhouse"};
+                                         "greenhouse", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"};
+
+/* One wheel: an O-grid outer face (a q x q square in the middle, nr rings out to the
+ * tyre radius, 4q nodes around) in the plane y = y_out, and the tread band from y_out
+ * to y_in. Faces wound so their normals point away from the car. */
+static int wheel_rings(int q) { return q < 2 ? 1 : 3 * q / 4; }
+static int wheel_rows(int q) { return q < 4 ? 1 : 3 * q / 8; }
+
+static mc_status add_wheel(mc_mesh *out, int Q, double xc, double zc, double r, double y_out, double y_in, int part,
+                           int64_t *eid)
+{
+    const int NR = wheel_rings(Q), NA = 4 * Q, NW = wheel_rows(Q);
+    enum { QM = 8, NRM = 6, NAM = 32, NWM = 3 };
+    if (Q > QM)
+        return MC_ERR_INVALID_ARG;
+    size_t sq[QM + 1][QM + 1], ring[NRM + 1][NAM], tread[NWM + 1][NAM];
+    const double a = 0.3 * r;
+    mc_status st = MC_OK;
+    for (int k = 0; k <= Q && !st; k++)
+        for (int i = 0; i <= Q && !st; i++)
+            st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, xc - a + 2 * a * i / Q, y_out,
+                                  zc - a + 2 * a * k / Q, &sq[k][i]);
+    /* the square's boundary counter-clockwise in (x, z) from its corner at -45 deg */
+    for (int j = 0; j < NA; j++) {
+        int e = j / Q, t = j % Q;
+        int i, k;
+        switch (e) {
+        case 0: i = Q; k = t; break;
+        case 1: i = Q - t; k = Q; break;
+        case 2: i = 0; k = Q - t; break;
+        default: i = t; k = 0; break;
+        }
+        ring[0][j] = sq[k][i];
+    }
+    for (int l = 1; l <= NR && !st; l++)
+        for (int j = 0; j < NA && !st; j++) {
+            const double *S = out->xyz + 3 * ring[0][j];
+            double th = -0.25 * M_PI + 2 * M_PI * j / NA, t = (double)l / NR;
+            double x = (1 - t) * S[0] + t * (xc + r * cos(th)), z = (1 - t) * S[2] + t * (zc + r * sin(th));
+            st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, x, y_out, z, &ring[l][j]);
+        }
+    for (int j = 0; j < NA; j++)
+        tread[0][j] = ring[NR][j];
+    for (int w = 1; w <= NW && !st; w++)
+        for (int j = 0; j < NA && !st; j++) {
+            const double *C = out->xyz + 3 * ring[NR][j];
+            st = mc_mesh_add_node(out, (int64_t)out->node_count + 1, C[0], y_out + (y_in - y_out) * w / NW, C[2],
+                                  &tread[w][j]);
+        }
+    int flip = y_out > 0; /* counter-clockwise in (x, z) faces -y */
+#define QUAD(A, B, C, D)                                                                                    \
+    do {                                                                                                    \
+        int64_t q_[4] = {(int64_t)(A), (int64_t)(flip ? (D) : (B)), (int64_t)(C), (int64_t)(flip ? (B) : (D))}; \
+        if (!st)                                                                                            \
+            st = mc_mesh_add_elem(out, (*eid)++, MC_ELEM_QUAD4, part, q_);                                  \
+    } while (0)
+    for (int k = 0; k < Q; k++)
+        for (int i = 0; i < Q; i++)
+            QUAD(sq[k][i], sq[k][i + 1], sq[k + 1][i + 1], sq[k + 1][i]);
+    for (int l = 0; l < NR; l++)
+        for (int j = 0; j < NA; j++)
+            QUAD(ring[l][j], ring[l + 1][j], ring[l + 1][(j + 1) % NA], ring[l][(j + 1) % NA]);
+    /* the tread: outward normals; y_in is nearer the centre plane than y_out */
+    flip = !flip;
+    for (int w = 0; w < NW; w++)
+        for (int j = 0; j < NA; j++)
+            QUAD(tread[w][j], tread[w][(j + 1) % NA], tread[w + 1][(j + 1) % NA], tread[w + 1][j]);
+#undef QUAD
+    return st;
+}
 
 mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
 {
@@ -445,13 +515,16 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
     mc_status st = build_body(params ? params : &p0, &b);
     if (st)
         return st;
-    /* element size from the node target: N ~ 1/h^2, refined twice */
+    /* the wheels' share of the node target, then the body's element size: N ~ 1/h^2 */
+    int wq = b.p.target_nodes >= 50000 ? 8 : b.p.target_nodes >= 10000 ? 4 : 2;
+    size_t wheel_nodes = b.p.open_arches ? 0 : 4 * (size_t)((wq + 1) * (wq + 1) + 4 * wq * (wheel_rings(wq) + wheel_rows(wq)));
+    double body_target = (double)b.p.target_nodes - (double)wheel_nodes;
     double area = 2 * b.p.length_mm * b.p.height_mm * 0.55 + b.top.total * b.p.width_mm;
-    double h = sqrt(area / (double)b.p.target_nodes);
+    double h = sqrt(area / body_target);
     layout L;
     for (int it = 0; it < 4; it++) {
         plan(&b, h, &L);
-        h *= sqrt((double)node_estimate(&L) / (double)b.p.target_nodes);
+        h *= sqrt((double)node_estimate(&L) / body_target);
     }
     plan(&b, h, &L);
     if (L.ni < 20)
@@ -794,6 +867,20 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
             }
         }
         st = mc_mesh_add_set(out, P_COUNT + c + 1, mc_sedan_codes[P_COUNT + c], tmp, 2);
+    }
+    /* wheels: standing on the ground in the arches, the tyre's top just under the arch's,
+     * the outer face inset from the side; in side view the tyre and the arch overlap
+     * where the cut-out is open below the sill */
+    if (!st && !b.p.open_arches) {
+        double rt = 0.5 * (b.arch_c[0][1] + b.arch_r) - 5;
+        double tw = 0.12 * b.p.width_mm, yo = W2 - 0.025 * b.p.width_mm;
+        for (int w = 0; w < 4 && !st; w++) {
+            int front = w < 2, left = (w % 2) == 0; /* vehicle left is -y */
+            st = mc_mesh_add_part(out, PART_WHEEL_FL + w, part_names[PART_WHEEL_FL + w]);
+            if (!st)
+                st = add_wheel(out, wq, b.arch_c[front ? 0 : 1][0], rt, rt, left ? -yo : yo, left ? -(yo - tw) : yo - tw,
+                               PART_WHEEL_FL + w, &eid);
+        }
     }
     free(tmp);
     free(cut);

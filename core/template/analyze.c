@@ -2,6 +2,7 @@
  * CB0. Depends on mc/template.h. */
 #include "mc/template.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -33,6 +34,14 @@ mc_status mc_template_analyze(const mc_mesh *m, const mc_analyze_options *opt, m
         kind = out->frame.variance[2] < 0.01 * out->frame.variance[0] ? MC_VIEW_PLAN : MC_VIEW_SIDE;
     if (!st)
         st = mc_view_choose(&out->frame, kind, up, &out->view);
+    if (!st && o.contour.close_radius <= 0) {
+        int wheels = 0;
+        for (size_t k = 0; k < m->part_count; k++)
+            wheels |= strncmp(m->parts[k].name, "wheel_", 6) == 0;
+        double lo[3], hi[3];
+        if (wheels && mc_mesh_bounds(m, lo, hi) == MC_OK)
+            o.contour.close_radius = 0.006 * fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
+    }
     if (!st)
         st = mc_contour_outer(m, &out->view, &o.contour, &out->contour, &out->pieces);
     if (st) {

@@ -143,6 +143,41 @@ static int push(plist *l, double u, double v, int64_t node)
     return 1;
 }
 
+/* Chamfer (5-7-11) distance, in fifths of a cell, from every cell to the nearest cell
+ * whose value is `target`; two raster passes. */
+static void chamfer(const unsigned char *cell, int W, int H, unsigned char target, int *d)
+{
+    const int BIG = 1 << 28;
+    static const int off[8][3] = {{-1, 0, 5}, {0, -1, 5}, {-1, -1, 7}, {1, -1, 7},
+                                  {-2, -1, 11}, {-1, -2, 11}, {1, -2, 11}, {2, -1, 11}};
+    for (size_t c = 0; c < (size_t)W * H; c++)
+        d[c] = cell[c] == target ? 0 : BIG;
+    for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++) {
+            int *p = d + (size_t)j * W + i;
+            for (int k = 0; k < 8; k++) {
+                int a = i + off[k][0], b = j + off[k][1];
+                if (a >= 0 && a < W && b >= 0) {
+                    int v = d[(size_t)b * W + a] + off[k][2];
+                    if (v < *p)
+                        *p = v;
+                }
+            }
+        }
+    for (int j = H - 1; j >= 0; j--)
+        for (int i = W - 1; i >= 0; i--) {
+            int *p = d + (size_t)j * W + i;
+            for (int k = 0; k < 8; k++) {
+                int a = i - off[k][0], b = j - off[k][1];
+                if (a >= 0 && a < W && b < H) {
+                    int v = d[(size_t)b * W + a] + off[k][2];
+                    if (v < *p)
+                        *p = v;
+                }
+            }
+        }
+}
+
 static double seg_dist(const double *p, const double *a, const double *b)
 {
     double dx = b[0] - a[0], dy = b[1] - a[1], L2 = dx * dx + dy * dy;
@@ -186,12 +221,15 @@ mc_status mc_contour_outer(const mc_mesh *m, const mc_view *view, const mc_conto
             break;
         h *= 1.25;
     }
+    int rc = opt && opt->close_radius > 0 ? (int)ceil(opt->close_radius / h) : 0;
+    if (rc > 2000)
+        rc = 2000;
     grid g;
     g.h = h;
-    g.u0 = umin - 3 * h;
-    g.v0 = vmin - 3 * h;
-    g.W = (int)ceil((umax - umin) / h) + 6;
-    g.H = (int)ceil((vmax - vmin) / h) + 6;
+    g.u0 = umin - (3 + rc) * h;
+    g.v0 = vmin - (3 + rc) * h;
+    g.W = (int)ceil((umax - umin) / h) + 6 + 2 * rc;
+    g.H = (int)ceil((vmax - vmin) / h) + 6 + 2 * rc;
     size_t NC = (size_t)g.W * (size_t)g.H;
     g.cell = calloc(NC, 1);
     int *label = NULL;
@@ -206,6 +244,22 @@ mc_status mc_contour_outer(const mc_mesh *m, const mc_view *view, const mc_conto
     if (m->elem_count == 0)
         for (size_t i = 0; i < m->node_count; i++)
             mark(&g, uv[2 * i], uv[2 * i + 1]);
+    if (rc > 0) {
+        /* closing: dilate, then erode, by the disc */
+        label = malloc(NC * sizeof *label);
+        if (!label) {
+            st = MC_ERR_NOMEM;
+            goto done;
+        }
+        chamfer(g.cell, g.W, g.H, 1, label);
+        for (size_t c = 0; c < NC; c++)
+            g.cell[c] = label[c] <= 5 * rc;
+        chamfer(g.cell, g.W, g.H, 0, label);
+        for (size_t c = 0; c < NC; c++)
+            g.cell[c] = label[c] > 5 * rc;
+        free(label);
+        label = NULL;
+    }
     /* flood the background from the border (4-connected): what stays is the object with
      * its holes filled */
     stack = malloc(NC * sizeof *stack);

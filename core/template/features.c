@@ -33,6 +33,13 @@ mc_status mc_features_find(const mc_mesh *m, const mc_view *view, const mc_polyg
     if (!m || !view || !c || c->count < 3 || !count)
         return MC_ERR_INVALID_ARG;
     size_t n = 0;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (size_t i = 0; i < c->count; i++)
+        for (int d = 0; d < 2; d++) {
+            lo[d] = fmin(lo[d], c->uv[2 * i + d]);
+            hi[d] = fmax(hi[d], c->uv[2 * i + d]);
+        }
+    double hidden = 0.03 * fmax(hi[0] - lo[0], hi[1] - lo[1]);
     for (size_t s = 0; s < m->set_count; s++) {
         const mc_node_set *ns = &m->sets[s];
         if (!ns->count || !mc_feature_is_code(ns->name))
@@ -52,6 +59,8 @@ mc_status mc_features_find(const mc_mesh *m, const mc_view *view, const mc_polyg
                 bi = i;
             }
         }
+        if (bd > hidden)
+            continue; /* inside the silhouette (an arch top behind its wheel): not on the contour */
         if (n < cap) {
             mc_feature *f = &out[n];
             memset(f, 0, sizeof *f);

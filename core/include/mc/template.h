@@ -70,6 +70,9 @@ void mc_view_project(const mc_view *v, const double p[3], double out_uv[2]);
 typedef struct mc_contour_options {
     double resolution;  /* [extent / 2000] raster cell and output spacing, model units */
     size_t max_cells;   /* [16 000 000] cap on the raster size; the cell grows to fit */
+    double close_radius; /* [0] morphological closing of the projection with a disc of
+                            this radius, model units: bridges the slot between a tyre
+                            and its arch as a photograph's silhouette does */
 } mc_contour_options;
 
 /** A closed counter-clockwise polygon in (u, v); the first point is not repeated.
@@ -104,7 +107,9 @@ typedef struct mc_feature {
 
 /** Feature points of a contour. Node sets named as a known code (the car codes, the
  *  leaf's base and tip) or prefixed "code_" give named features, placed at the contour
- *  point nearest the set's projected centroid. When there are none, corners and
+ *  point nearest the set's projected centroid; a set farther than 3 % of the contour's
+ *  extent from it lies inside the silhouette (an arch top behind its wheel) and is
+ *  left out. When there are none, corners and
  *  curvature extrema are detected: the turning angle over a window of window_frac of
  *  the perimeter [0.02], local maxima above min_turn_deg [25], at least one window
  *  apart, named f1, f2, ... counter-clockwise from the leftmost point. Writes at most
@@ -201,8 +206,10 @@ typedef struct mc_analyze_options {
     mc_cb0_options cb0;
 } mc_analyze_options;
 
-/** Frame, view, contour, features and CB0 of a mesh, in that order. Errors of the
- *  steps are passed on; out is freed on error. */
+/** Frame, view, contour, features and CB0 of a mesh, in that order. A mesh with parts
+ *  named wheel_* is closed with a disc of 0.6 % of its extent unless close_radius is
+ *  set (the slot between a tyre and its arch is not in a photograph's silhouette).
+ *  Errors of the steps are passed on; out is freed on error. */
 mc_status mc_template_analyze(const mc_mesh *m, const mc_analyze_options *opt, mc_template_profile *out);
 
 #ifdef __cplusplus

@@ -20,6 +20,7 @@ typedef struct mc_sedan_params {
     double arch_radius_mm;    /* [345] wheel arch cut-out radius */
     double shoulder_radius_mm; /* [60] edge radius between the sides and the top */
     size_t target_nodes;      /* [100000] approximate node count, 3000 .. 20000000 */
+    int open_arches;          /* nonzero: no wheels (a clay body buck); else four wheels */
 } mc_sedan_params;
 
 /** The side-profile feature codes the sedan carries as node sets (in this order). */
@@ -29,7 +30,10 @@ extern const char *const mc_sedan_codes[MC_SEDAN_CODE_COUNT];
 /** Generates the sedan: a quad shell mesh in mm with parts front_bumper, hood,
  *  windshield, roof, backlight, deck_lid, rear_bumper, front_fender, front_door,
  *  rear_door, rear_quarter, greenhouse (the side glass and pillars), the wheel arches
- *  cut out of the sides, and one node set per feature code. out must be zeroed.
+ *  cut out of the sides, and one node set per feature code; unless open_arches, four
+ *  wheels as parts wheel_fl, wheel_fr, wheel_rl, wheel_rr (a tyre tread band and an
+ *  O-grid outer face, standing on the ground in the arches, inset from the sides),
+ *  which a morph moves rigidly. out must be zeroed.
  *  MC_ERR_RANGE when parameters give an impossible body (e.g. arches above the hood). */
 mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out);
 

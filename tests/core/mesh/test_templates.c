@@ -19,7 +19,9 @@ static void sedan_default(void **state)
     memset(&m, 0, sizeof m);
     assert_int_equal(mc_template_sedan(NULL, &m), MC_OK);
     assert_true(m.node_count > 90000 && m.node_count < 110000);
-    assert_int_equal(m.part_count, 12);
+    assert_int_equal(m.part_count, 16); /* 12 body parts and 4 wheels */
+    for (int w = 0; w < 4; w++)
+        assert_true(!strncmp(m.parts[12 + w].name, "wheel_", 6));
     size_t quads = 0;
     for (size_t e = 0; e < m.elem_count; e++)
         quads += m.elem_type[e] == MC_ELEM_QUAD4;

@@ -230,7 +230,7 @@ static void contour_of_a_union_and_a_hole(void **state)
     plate_xz(&m, r1, 4, 0, 1);
     plate_xz(&m, r2, 4, 10, 2);
     mc_view v = side_view_of(&m);
-    mc_contour_options o = {5.0, 0};
+    mc_contour_options o = {5.0, 0, 0};
     mc_polygon c;
     assert_int_equal(mc_contour_outer(&m, &v, &o, &c, NULL), MC_OK);
     double A = 2000 * 500 + 500 * 1000; /* the union: 1.5 m^2 */
@@ -274,7 +274,10 @@ static void sedan_profile_and_codes(void **state)
     (void)state;
     mc_mesh m;
     memset(&m, 0, sizeof m);
-    assert_int_equal(mc_template_sedan(NULL, &m), MC_OK);
+    mc_sedan_params sp;
+    memset(&sp, 0, sizeof sp);
+    sp.open_arches = 1; /* the body's own profile: the generator's curve */
+    assert_int_equal(mc_template_sedan(&sp, &m), MC_OK);
     mc_analyze_options o;
     memset(&o, 0, sizeof o);
     o.up_axis = -1;
