@@ -2,7 +2,7 @@
 # (Debian 12, as root; otherwise they print the apt line), configure, build, then run.
 BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
-DEB_PKGS = cmake make gcc g++ pkg-config libtinygltf-dev nlohmann-json3-dev libstb-dev \
+DEB_PKGS = cmake make gcc g++ pkg-config libtinygltf-dev nlohmann-json3-dev libstb-dev liblapacke-dev libopenblas-dev \
            libcjson-dev libopencv-dev libcmocka-dev
 # node and npm may come from elsewhere (NodeSource's nodejs bundles npm and conflicts
 # with Debian's npm package): only when the commands are missing are Debian's installed

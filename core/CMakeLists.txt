@@ -1,4 +1,4 @@
-# core: pure C11 + libm. One library; one folder per step of the method.
+# core: pure C11 + libm (+ LAPACKE for the DFFD's dense solve). One library; one folder per step of the method.
 set(MC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/common/raster.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/status.c
@@ -23,11 +23,16 @@ set(MC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/contour/mask.c
   ${CMAKE_CURRENT_SOURCE_DIR}/contour/snake.c
   ${CMAKE_CURRENT_SOURCE_DIR}/contour/find.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/align.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/assign.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/spline.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/dffd.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/fit.c
 )
 set(MC_CORE_SOURCES ${MC_CORE_SOURCES} PARENT_SCOPE)
 add_library(mc_core STATIC ${MC_CORE_SOURCES})
 target_include_directories(mc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mc_core PUBLIC m)
+target_link_libraries(mc_core PUBLIC PkgConfig::LAPACKE m)
 if(OpenMP_C_FOUND)
   target_link_libraries(mc_core PRIVATE OpenMP::OpenMP_C)
 endif()

@@ -27,11 +27,13 @@ mc_test(test_template golden core/template/test_template.c)
 mc_test(test_gvf golden core/contour/test_gvf.c)
 mc_test(test_contour golden core/contour/test_contour.c)
 target_include_directories(test_contour PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+mc_test(test_fit golden core/morph/test_fit.c)
 
 # Truncation and corruption loop against a copy of core built with AddressSanitizer
 # and UBSan, whatever the main build type.
 add_library(mc_core_asan STATIC ${MC_CORE_SOURCES})
 target_include_directories(mc_core_asan PUBLIC ${CMAKE_SOURCE_DIR}/core/include)
+target_link_libraries(mc_core_asan PUBLIC PkgConfig::LAPACKE m)
 target_compile_options(mc_core_asan PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g)
 if(OpenMP_C_FOUND)
   target_link_libraries(mc_core_asan PRIVATE OpenMP::OpenMP_C)

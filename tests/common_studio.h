@@ -34,6 +34,10 @@ typedef struct studio_frame {
     double *body;    /* the body polygon in image coordinates */
     size_t body_n;
     double wheel[2][3]; /* centre x, y, tyre radius, image px */
+    double corner[12][2]; /* the profile's jittered corners before smoothing (cars), image px */
+    int corner_n;
+    double sill_y;       /* the sill line, image px (cars) */
+    double scale;        /* image px per mm (cars) */
 } studio_frame;
 
 static inline double studio_rand(unsigned *s)
@@ -43,8 +47,9 @@ static inline double studio_rand(unsigned *s)
 }
 
 static inline size_t studio_body(const studio *p, unsigned *seed, double *out, double wheel[2][3], double *ground,
-                                 double *scale, double *x0)
+                                 double *scale, double *x0, double (*corner)[2], int *corner_n, double *sill_y)
 {
+    *corner_n = 0;
     static const double top[4][10][2] = {
         {{60, 250}, {0, 480}, {80, 760}, {1550, 950}, {2250, 1420}, {3150, 1410}, {3950, 1060}, {4680, 1020}, {4640, 320}, {-1, -1}},
         {{50, 260}, {0, 500}, {90, 780}, {1350, 960}, {2000, 1480}, {3500, 1450}, {4150, 1050}, {4180, 350}, {-1, -1}},
@@ -80,12 +85,16 @@ static inline size_t studio_body(const studio *p, unsigned *seed, double *out, d
     *x0 = 0.11 * p->w + 0.02 * p->w * studio_rand(seed);
     *ground = 0.80 * p->h;
     /* jittered top line, smoothed by Chaikin corner cutting (ends kept) */
-    double a[64][2], b[128][2];
+    double a[160][2], b[160][2];
     int n = 0;
     for (int i = 0; top[st][i][0] >= 0; i++, n++) {
         a[n][0] = top[st][i][0] + (i > 0 && top[st][i + 1][0] >= 0 ? 60 * (studio_rand(seed) - 0.5) : 0);
         a[n][1] = top[st][i][1] * (1 + 0.04 * (studio_rand(seed) - 0.5));
+        corner[n][0] = *x0 + *scale * a[n][0];
+        corner[n][1] = *ground - *scale * a[n][1];
     }
+    *corner_n = n;
+    *sill_y = *ground - *scale * sill[st];
     for (int it = 0; it < 3; it++) {
         int m = 0;
         b[m][0] = a[0][0];
@@ -102,8 +111,8 @@ static inline size_t studio_body(const studio *p, unsigned *seed, double *out, d
         b[m][0] = a[n - 1][0];
         b[m][1] = a[n - 1][1];
         m++;
-        if (m > 64)
-            m = 64; /* never for these lists */
+        if (m > 160)
+            m = 160; /* never: 10 points give 74 after three rounds */
         memcpy(a, b, sizeof(double) * 2 * (size_t)m);
         n = m;
     }
@@ -155,7 +164,8 @@ static inline int studio_render(const studio *p, studio_frame *f)
     int W = p->w, H = p->h;
     f->body = malloc(sizeof(double) * 2 * 1024);
     double ground, scale, x0;
-    f->body_n = studio_body(p, &seed, f->body, f->wheel, &ground, &scale, &x0);
+    f->body_n = studio_body(p, &seed, f->body, f->wheel, &ground, &scale, &x0, f->corner, &f->corner_n, &f->sill_y);
+    f->scale = scale;
     f->arch_r = f->wheel[0][2] * 1.09; /* 0 for a leaf: no wheel wells */
     f->rgb = malloc(sizeof(float) * 3 * (size_t)W * H);
     if (!f->body || !f->rgb)
@@ -301,6 +311,83 @@ static inline int studio_render(const studio *p, studio_frame *f)
     }
     f->truth_n = t;
     return 1;
+}
+
+/* Inside the true silhouette: the body polygon or a tyre disc. */
+static inline int studio_inside_truth(const studio_frame *f, double x, double y)
+{
+    for (int wi = 0; wi < 2; wi++)
+        if (f->wheel[wi][2] > 0 && hypot(x - f->wheel[wi][0], y - f->wheel[wi][1]) < f->wheel[wi][2])
+            return 1;
+    return studio_inside(f->body, f->body_n, x, y);
+}
+
+/* The true place of each sedan code in a car frame (image px), in mc_sedan_codes order;
+ * NAN for a code the body style does not show: the arch tops behind the tyres, and the
+ * deck of a hatchback or SUV (no boot lid between roof and tail). Profile codes: the
+ * half-turn point of each rounded corner of the smoothed profile, where its tangent
+ * runs along the bisector of its legs (as the template's codes sit at its fillets'
+ * midpoints); the ends, which the smoothing keeps, as they are; arch ends: where the
+ * sill line meets a tyre. */
+static inline void studio_codes(const studio *p, const studio_frame *f, double codes[15][2])
+{
+    for (int c = 0; c < 15; c++)
+        codes[c][0] = codes[c][1] = NAN;
+    if (p->style == 4)
+        return;
+    /* corner lists: sedan and coupe 9 (front_bottom .. rear_bottom), hatchback and SUV 8
+     * (no deck) */
+    int map9[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8}, map8[8] = {0, 1, 2, 3, 4, 5, 7, 8};
+    const int *map = f->corner_n == 9 ? map9 : map8;
+    for (int k = 0; k < f->corner_n; k++) {
+        const double *V = f->corner[k];
+        if (k == 0 || k == f->corner_n - 1) {
+            /* the ends: the smoothing keeps them, a sharp corner with the bottom line */
+            codes[map[k]][0] = V[0];
+            codes[map[k]][1] = V[1];
+            continue;
+        }
+        /* a rounded corner's place: where the smoothed curve (Chaikin's limit, the
+         * quadratic B-spline whose piece for this corner runs from the midpoint of one
+         * leg to the midpoint of the other; from the end itself next to an end) has
+         * turned half way, its tangent along the bisector of the legs' directions */
+        const double *A = f->corner[k - 1], *B = f->corner[k + 1];
+        double m1[2] = {0.5 * (A[0] + V[0]), 0.5 * (A[1] + V[1])}, m2[2] = {0.5 * (B[0] + V[0]), 0.5 * (B[1] + V[1])};
+        if (k == 1) {
+            m1[0] = A[0];
+            m1[1] = A[1];
+        }
+        if (k == f->corner_n - 2) {
+            m2[0] = B[0];
+            m2[1] = B[1];
+        }
+        double e1[2] = {V[0] - m1[0], V[1] - m1[1]}, e2[2] = {m2[0] - V[0], m2[1] - V[1]};
+        double l1 = hypot(e1[0], e1[1]), l2 = hypot(e2[0], e2[1]);
+        double d[2] = {e1[0] / l1 + e2[0] / l2, e1[1] / l1 + e2[1] / l2};
+        /* B'(t) = 2 (1 - t) e1 + 2 t e2 parallel to d */
+        double ca = e1[0] * d[1] - e1[1] * d[0], cb = e2[0] * d[1] - e2[1] * d[0];
+        double t = ca != cb ? ca / (ca - cb) : 0.5;
+        t = t < 0 ? 0 : t > 1 ? 1 : t;
+        double q[2] = {(1 - t) * (1 - t) * m1[0] + 2 * t * (1 - t) * V[0] + t * t * m2[0],
+                       (1 - t) * (1 - t) * m1[1] + 2 * t * (1 - t) * V[1] + t * t * m2[1]};
+        double best = 1e30;
+        for (size_t s = 0; s < f->truth_n; s++) {
+            double dd = hypot(f->truth[2 * s] - q[0], f->truth[2 * s + 1] - q[1]);
+            if (dd < best) {
+                best = dd;
+                codes[map[k]][0] = f->truth[2 * s];
+                codes[map[k]][1] = f->truth[2 * s + 1];
+            }
+        }
+    }
+    for (int wi = 0; wi < 2; wi++) {
+        double dy = f->sill_y - f->wheel[wi][1], r = f->wheel[wi][2];
+        double dx = sqrt(r * r - dy * dy);
+        codes[11 + 2 * wi][0] = f->wheel[wi][0] - dx; /* front_arch_front / rear_arch_front */
+        codes[11 + 2 * wi][1] = f->sill_y;
+        codes[12 + 2 * wi][0] = f->wheel[wi][0] + dx;
+        codes[12 + 2 * wi][1] = f->sill_y;
+    }
 }
 
 /* Symmetric distance between a closed contour and the truth samples: every contour

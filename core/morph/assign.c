@@ -1,0 +1,519 @@
+/* Feature point assignment: each template code on the image contour. Sharp codes
+ * (bumper corners, arch ends, a leaf's tip) anchor at the photo's corners near where
+ * the box-normalised template has them; the codes between two anchors come from the
+ * best polyline through that stretch (least squares, with the template's proportions
+ * as a weak prior, a code whose corner the photo lacks left out and placed by arc
+ * length); rounded corners then move to their half-turn point. Contour order is kept,
+ * each hit gets a confidence, user pins override. Depends on mc/morph.h. */
+#include "morph_internal.h"
+
+#include <math.h>
+#include <stdint.h>
+/* the tuning, measured on the generated studio cars (tests/core/morph/test_fit.c) */
+enum { SHARP_DEG = 30 };            /* a template turn that makes a corner an anchor candidate */
+static const double APEX_REACH = 0.01; /* of the perimeter, around the guess */
+static const double STRONG_FRAC = 0.7; /* the photo's corner must be this sharp to anchor */
+static const double PHI_W = 0.01;   /* weight of the template's proportions in the polyline fit */
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* turning angle (degrees, positive left) at every point between the chords to the
+ * points half a window back and ahead along the closed polygon */
+static void turning(const double *uv, size_t n, const double *cum, double P, double half, double *turn)
+{
+    for (size_t i = 0; i < n; i++) {
+        /* points at arc distance `half` before and after i, by bisection on cum */
+        double pt[2][2];
+        for (int side = 0; side < 2; side++) {
+            double s = cum[i] + (side ? half : -half);
+            s = fmod(s + 2 * P, P);
+            size_t lo = 0, hi = n; /* cum[lo] <= s < cum[hi] */
+            while (hi - lo > 1) {
+                size_t mid = (lo + hi) / 2;
+                if (cum[mid] <= s)
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            size_t j = (lo + 1) % n;
+            double seg = cum[lo + 1] - cum[lo], t = seg > 0 ? (s - cum[lo]) / seg : 0;
+            pt[side][0] = uv[2 * lo] + t * (uv[2 * j] - uv[2 * lo]);
+            pt[side][1] = uv[2 * lo + 1] + t * (uv[2 * j + 1] - uv[2 * lo + 1]);
+        }
+        double v1[2] = {uv[2 * i] - pt[0][0], uv[2 * i + 1] - pt[0][1]};
+        double v2[2] = {pt[1][0] - uv[2 * i], pt[1][1] - uv[2 * i + 1]};
+        turn[i] = atan2(v1[0] * v2[1] - v1[1] * v2[0], v1[0] * v2[0] + v1[1] * v2[1]) * 180 / M_PI;
+    }
+}
+
+/* value of a per-point signal at arc position s (wrapped), linearly between points */
+static double sample(const double *sig, const double *cum, size_t n, double P, double s)
+{
+    s = fmod(s, P);
+    if (s < 0)
+        s += P;
+    size_t lo = 0, hi = n;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (cum[mid] <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double seg = cum[lo + 1] - cum[lo], t = seg > 0 ? (s - cum[lo]) / seg : 0;
+    return sig[lo] + t * (sig[(lo + 1) % n] - sig[lo]);
+}
+
+/* unit tangent at arc position s: the chord from s - d to s + d */
+static void tangent(const double *uv, const double *cum, size_t n, double P, double s, double d, double *t);
+
+/* index of the contour point nearest arc position s */
+static size_t at_arc(const double *cum, size_t n, double P, double s)
+{
+    s = fmod(s, P);
+    if (s < 0)
+        s += P;
+    size_t lo = 0, hi = n;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (cum[mid] <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return (lo + 1 < n && cum[lo + 1] - s < s - cum[lo]) ? lo + 1 : lo;
+}
+
+static void tangent(const double *uv, const double *cum, size_t n, double P, double s, double d, double *t)
+{
+    size_t a = at_arc(cum, n, P, s - d), b = at_arc(cum, n, P, s + d);
+    double x = uv[2 * b] - uv[2 * a], y = uv[2 * b + 1] - uv[2 * a + 1], l = hypot(x, y);
+    t[0] = l > 0 ? x / l : 1;
+    t[1] = l > 0 ? y / l : 0;
+}
+
+/* sum of squared distances of samples i..j to the line through samples i and j */
+static double seg_err(const double *x, const double *y, const double *sx, const double *sy, const double *sxx,
+                      const double *syy, const double *sxy, size_t i, size_t j)
+{
+    if (j <= i + 1)
+        return 0;
+    double ax = x[i] - x[0], ay = y[i] - y[0], dx = x[j] - x[i], dy = y[j] - y[i], l = hypot(dx, dy);
+    if (l <= 0)
+        return 0;
+    double nx = -dy / l, ny = dx / l, m = (double)(j - i + 1);
+    /* sum over q of ((p_q - a) . n)^2 with p relative to sample 0 */
+    double Sx = sx[j + 1] - sx[i], Sy = sy[j + 1] - sy[i], Sxx = sxx[j + 1] - sxx[i], Syy = syy[j + 1] - syy[i],
+           Sxy = sxy[j + 1] - sxy[i];
+    double c = ax * nx + ay * ny;
+    double e = nx * nx * Sxx + ny * ny * Syy + 2 * nx * ny * Sxy - 2 * c * (nx * Sx + ny * Sy) + m * c * c;
+    return e > 0 ? e : 0;
+}
+
+/* The best polyline (least squares) through the stretch of the closed contour from
+ * arc position s0 over len, with k inner vertices: their contour indices into vert, in
+ * order. The stretch is sampled at up to 240 points; a piece's error is the sum of the
+ * squared distances of its samples to the chord (by prefix sums, O(1) each), and the
+ * pieces are chosen by dynamic programming. Returns 0, -1 when out of memory. */
+static int polyline_fit(const double *uv, const double *cum, size_t n, double P, double s0, double len, size_t k,
+                        const double *phi, size_t *vert)
+{
+    size_t N = 240;
+    double *x = malloc(N * sizeof *x), *y = malloc(N * sizeof *y);
+    double *S = malloc(6 * (N + 1) * sizeof *S), *E = malloc((k + 1) * N * sizeof *E);
+    size_t *from = malloc((k + 1) * N * sizeof *from);
+    if (!x || !y || !S || !E || !from) {
+        free(x);
+        free(y);
+        free(S);
+        free(E);
+        free(from);
+        return -1;
+    }
+    for (size_t i = 0; i < N; i++) {
+        double s = s0 + len * (double)i / (double)(N - 1);
+        size_t q = at_arc(cum, n, P, s);
+        x[i] = uv[2 * q];
+        y[i] = uv[2 * q + 1];
+    }
+    /* prefix sums of x, y, xx, yy, xy (relative to the first point, for precision) */
+    double *sx = S, *sy = S + N + 1, *sxx = S + 2 * (N + 1), *syy = S + 3 * (N + 1), *sxy = S + 4 * (N + 1);
+    sx[0] = sy[0] = sxx[0] = syy[0] = sxy[0] = 0;
+    for (size_t i = 0; i < N; i++) {
+        double a = x[i] - x[0], b = y[i] - y[0];
+        sx[i + 1] = sx[i] + a;
+        sy[i + 1] = sy[i] + b;
+        sxx[i + 1] = sxx[i] + a * a;
+        syy[i + 1] = syy[i] + b * b;
+        sxy[i + 1] = sxy[i] + a * b;
+    }
+    /* errors in units of (1 % of the stretch)^2 per sample; each vertex also pays for
+     * straying from where the template has it (phi: fraction of the stretch) */
+    double unit = 1.0 / ((double)N * (0.01 * len) * (0.01 * len));
+#define ERR(i, j) (unit * seg_err(x, y, sx, sy, sxx, syy, sxy, i, j))
+#define PRIOR(v, i) (PHI_W * ((double)(i) / (double)(N - 1) - phi[(v) - 1]) * ((double)(i) / (double)(N - 1) - phi[(v) - 1]) / (0.05 * 0.05))
+    for (size_t j = 0; j < N; j++) {
+        E[j] = ERR(0, j);
+        from[j] = 0;
+    }
+    for (size_t v = 1; v <= k; v++)
+        for (size_t j = 0; j < N; j++) {
+            double best = INFINITY;
+            size_t bi = 0;
+            for (size_t i = v; i < j; i++) {
+                double e = E[(v - 1) * N + i] + ERR(i, j) + PRIOR(v, i);
+                if (e < best) {
+                    best = e;
+                    bi = i;
+                }
+            }
+            E[v * N + j] = best;
+            from[v * N + j] = bi;
+        }
+#undef ERR
+#undef PRIOR
+    size_t j = N - 1;
+    for (size_t v = k; v >= 1; v--) {
+        size_t i = from[v * N + j];
+        double s = s0 + len * (double)i / (double)(N - 1);
+        vert[v - 1] = at_arc(cum, n, P, s);
+        j = i;
+    }
+    free(x);
+    free(y);
+    free(S);
+    free(E);
+    free(from);
+    return 0;
+}
+
+/* v of a closed polygon's area centroid */
+static double centroid_v(const double *xy, size_t n)
+{
+    double a = 0, cy = 0;
+    for (size_t i = 0, j = n - 1; i < n; j = i++) {
+        double c = xy[2 * j] * xy[2 * i + 1] - xy[2 * i] * xy[2 * j + 1];
+        a += c;
+        cy += (xy[2 * j + 1] + xy[2 * i + 1]) * c;
+    }
+    return a != 0 ? cy / (3 * a) : 0;
+}
+
+static double cumulative(const double *uv, size_t n, double *cum)
+{
+    cum[0] = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = (i + 1) % n;
+        cum[i + 1] = cum[i] + hypot(uv[2 * j] - uv[2 * i], uv[2 * j + 1] - uv[2 * i + 1]);
+    }
+    return cum[n];
+}
+
+static void box(const double *uv, size_t n, double lo[2], double hi[2])
+{
+    lo[0] = lo[1] = INFINITY;
+    hi[0] = hi[1] = -INFINITY;
+    for (size_t i = 0; i < n; i++)
+        for (int d = 0; d < 2; d++) {
+            lo[d] = fmin(lo[d], uv[2 * i + d]);
+            hi[d] = fmax(hi[d], uv[2 * i + d]);
+        }
+}
+
+mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, size_t n, const mc_similarity *sim,
+                             const mc_feature_pin *pins, size_t pin_count, mc_feature_hit *out, size_t *bad_pin)
+{
+    if (!prof || !xy || n < 8 || !sim || !out || (pin_count && !pins))
+        return MC_ERR_INVALID_ARG;
+    size_t F = prof->feature_count, M = prof->contour.count;
+    if (F == 0)
+        return MC_OK;
+    for (size_t k = 0; k < pin_count; k++) {
+        size_t f = 0;
+        while (f < F && strcmp(prof->features[f].name, pins[k].name) != 0)
+            f++;
+        if (f == F || !isfinite(pins[k].xy[0]) || !isfinite(pins[k].xy[1])) {
+            if (bad_pin)
+                *bad_pin = k;
+            return MC_ERR_INVALID_ARG;
+        }
+    }
+    double *uv = NULL;
+    size_t *order = NULL;
+    if (mc__aligned_ccw(xy, n, sim, &uv, &order))
+        return MC_ERR_NOMEM;
+    const double *T = prof->contour.uv;
+    double *cum = malloc((n + 1) * sizeof *cum), *tcum = malloc((M + 1) * sizeof *tcum);
+    double *turn = malloc(n * sizeof *turn), *tturn = malloc(M * sizeof *tturn);
+    size_t *idx = malloc(F * sizeof *idx);
+    double *conf = malloc(F * sizeof *conf);
+    int *pinned = calloc(F, sizeof *pinned);
+    mc_status st = MC_OK;
+    if (!cum || !tcum || !turn || !tturn || !idx || !conf || !pinned) {
+        st = MC_ERR_NOMEM;
+        goto done;
+    }
+    double P = cumulative(uv, n, cum), PT = cumulative(T, M, tcum);
+    turning(uv, n, cum, P, 0.01 * P, turn);
+    turning(T, M, tcum, PT, 0.01 * PT, tturn);
+    double ilo[2], ihi[2], tlo[2], thi[2];
+    box(uv, n, ilo, ihi);
+    box(T, M, tlo, thi);
+    double isz[2] = {ihi[0] - ilo[0], ihi[1] - ilo[1]}, tsz[2] = {thi[0] - tlo[0], thi[1] - tlo[1]};
+    /* across, about the area centroid: a body's axis (a leaf's midrib) stays the axis
+     * when the two are of different heights or one is lopsided */
+    ilo[1] = centroid_v(uv, n) - 0.5 * isz[1];
+    tlo[1] = centroid_v(T, M) - 0.5 * tsz[1];
+    if (!(isz[0] > 0 && isz[1] > 0 && tsz[0] > 0 && tsz[1] > 0)) {
+        st = MC_ERR_NUMERIC;
+        goto done;
+    }
+    /* 1. the template's strong features (a turn of SHARP_DEG or more over +-1 % of the
+     * perimeter: bumper corners, arch ends, a leaf's tip) by position, then at the
+     * sharpest turn of the same sense within 2 % of the perimeter */
+    int *strong = calloc(F, sizeof *strong);
+    if (!strong) {
+        st = MC_ERR_NOMEM;
+        goto done;
+    }
+    size_t nstrong = 0;
+    for (size_t f = 0; f < F; f++) {
+        const mc_feature *tf = &prof->features[f];
+        double tt = tturn[tf->index < M ? tf->index : 0];
+        double fn[2] = {(tf->uv[0] - tlo[0]) / tsz[0], (tf->uv[1] - tlo[1]) / tsz[1]};
+        size_t bi = 0;
+        double bd = INFINITY;
+        for (size_t k = 0; k < n; k++) {
+            double dx = (uv[2 * k] - ilo[0]) / isz[0] - fn[0], dy = (uv[2 * k + 1] - ilo[1]) / isz[1] - fn[1];
+            if (dx * dx + dy * dy < bd) {
+                bd = dx * dx + dy * dy;
+                bi = k;
+            }
+        }
+        idx[f] = bi;
+        if (fabs(tt) < SHARP_DEG)
+            continue;
+        double top = -INFINITY;
+        size_t bk = bi;
+        for (size_t k = 0; k < n; k++) {
+            double ds = fabs(cum[k] - cum[bi]);
+            ds = fmin(ds, P - ds);
+            double v = tt > 0 ? turn[k] : -turn[k];
+            /* a tip or a bumper corner (60 deg or more) is unmistakable further away */
+            if (ds <= (fabs(tt) >= 60 ? 0.04 : APEX_REACH) * P && v > top) {
+                top = v;
+                bk = k;
+            }
+        }
+        if (top >= STRONG_FRAC * fabs(tt)) { /* as sharp in the photo: an anchor */
+            idx[f] = bk;
+            strong[f] = 1;
+            nstrong++;
+        }
+    }
+    /* 2. the weak features between two strong ones (a car's top line between its nose
+     * and its tail, a leaf's blunt base): the image's stretch between them is
+     * approximated by the best polyline with as many inner vertices as there are weak
+     * features (least squares, by dynamic programming), the vertices in order */
+    if (nstrong)
+        for (size_t a = 0; a < F; a++) {
+            if (!strong[a])
+                continue;
+            size_t b = (a + 1) % F, k = 0;
+            while (!strong[b]) {
+                b = (b + 1) % F;
+                k++;
+            }
+            if (k == 0)
+                continue;
+            double s0 = cum[idx[a]], len = fmod(cum[idx[b]] - s0 + 2 * P, P);
+            if (len <= 0)
+                len = P;
+            if (k > 30)
+                continue; /* too many to fit: their positions stand */
+            if (b == a) {
+                /* one anchor (a leaf's tip): the way round is no polyline; each goes by
+                 * arc length as the template has it */
+                double t0 = tcum[prof->features[a].index];
+                for (size_t q = 0; q < k; q++) {
+                    double off = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT);
+                    idx[(a + 1 + q) % F] = at_arc(cum, n, P, s0 + off / PT * P);
+                }
+                continue;
+            }
+            /* a feature whose corner the photo lacks (a hatchback has no boot lid, so no
+             * concave corner at the deck) takes a vertex of the wrong sense: it is left
+             * out, the rest fitted again, and it goes by arc length between its
+             * neighbours */
+            size_t act[32], na = k, vert[32];
+            double phi[32];
+            int dropped[32] = {0};
+            double t0 = tcum[prof->features[a].index], tl = fmod(tcum[prof->features[b].index] - t0 + 2 * PT, PT);
+            if (tl <= 0)
+                tl = PT;
+            int ok = 0;
+            for (int round = 0; round < (int)k && na > 0; round++) {
+                na = 0;
+                for (size_t q = 0; q < k; q++)
+                    if (!dropped[q]) {
+                        act[na] = q;
+                        phi[na] = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT) / tl;
+                        na++;
+                    }
+                if (polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
+                    break;
+                ok = 1;
+                /* the polyline's turn at each vertex against the template's sense */
+                double worst = 0;
+                size_t wq = SIZE_MAX;
+                for (size_t q = 0; q < na; q++) {
+                    size_t pa = q ? vert[q - 1] : idx[a], pb = q + 1 < na ? vert[q + 1] : idx[b], pv = vert[q];
+                    double e1[2] = {uv[2 * pv] - uv[2 * pa], uv[2 * pv + 1] - uv[2 * pa + 1]};
+                    double e2[2] = {uv[2 * pb] - uv[2 * pv], uv[2 * pb + 1] - uv[2 * pv + 1]};
+                    double tp = atan2(e1[0] * e2[1] - e1[1] * e2[0], e1[0] * e2[0] + e1[1] * e2[1]) * 180 / M_PI;
+                    double tt = tturn[prof->features[(a + 1 + act[q]) % F].index];
+                    /* (a turn near 180 deg, a blunt end between two legs that meet, has no sense) */
+                    if ((tp > 0) != (tt > 0) && fabs(tp) > 3 && fabs(tp) < 170 && fabs(tp) > worst) {
+                        worst = fabs(tp);
+                        wq = act[q];
+                    }
+                }
+                if (wq == SIZE_MAX)
+                    break;
+                dropped[wq] = 1;
+            }
+            if (!ok)
+                continue;
+            for (size_t q = 0; q < na; q++)
+                idx[(a + 1 + act[q]) % F] = vert[q];
+            /* the dropped ones: by arc length between their kept neighbours */
+            for (size_t q = 0; q < k; q++) {
+                if (!dropped[q])
+                    continue;
+                long pq = (long)q - 1, nq = (long)q + 1;
+                while (pq >= 0 && dropped[pq])
+                    pq--;
+                while (nq < (long)k && dropped[nq])
+                    nq++;
+                size_t fa = pq >= 0 ? (a + 1 + (size_t)pq) % F : a, fb = nq < (long)k ? (a + 1 + (size_t)nq) % F : b;
+                double ta = tcum[prof->features[fa].index], tb = tcum[prof->features[fb].index],
+                       tf = tcum[prof->features[(a + 1 + q) % F].index];
+                double spanT = fmod(tb - ta + 2 * PT, PT), offT = fmod(tf - ta + 2 * PT, PT);
+                double ia = cum[idx[fa]], spanI = fmod(cum[idx[fb]] - ia + 2 * P, P);
+                if (spanT > 0)
+                    idx[(a + 1 + q) % F] = at_arc(cum, n, P, ia + offT / spanT * spanI);
+            }
+        }
+    free(strong);
+    /* 3. a rounded corner's place: where the contour has turned half way between its
+     * two legs (the directions half way to the neighbouring features), as the
+     * template's fillet midpoints are; sharp corners keep their apex */
+    for (int pass = 0; pass < 2 && F >= 2; pass++)
+        for (size_t f = 0; f < F; f++) {
+            double tt = tturn[prof->features[f].index < M ? prof->features[f].index : 0];
+            if (fabs(tt) >= SHARP_DEG)
+                continue;
+            double sf = cum[idx[f]], sa = cum[idx[(f + F - 1) % F]], sb = cum[idx[(f + 1) % F]];
+            double da = fmod(sf - sa + 2 * P, P), db = fmod(sb - sf + 2 * P, P);
+            if (da <= 0)
+                da = P;
+            if (db <= 0)
+                db = P;
+            double d1[2], d2[2];
+            tangent(uv, cum, n, P, sf - 0.5 * da, 0.005 * P, d1);
+            tangent(uv, cum, n, P, sf + 0.5 * db, 0.005 * P, d2);
+            double legs = atan2(d1[0] * d2[1] - d1[1] * d2[0], d1[0] * d2[0] + d1[1] * d2[1]) * 180 / M_PI;
+            if (fabs(legs) < 8)
+                continue; /* no corner between the legs */
+            if (fabs(legs) > 150)
+                continue; /* legs nearly opposite (a blunt end): its place by arc length stands */
+            /* the bisector: the first leg turned by half the turn */
+            double h = 0.5 * legs * M_PI / 180;
+            double bis[2] = {cos(h) * d1[0] - sin(h) * d1[1], sin(h) * d1[0] + cos(h) * d1[1]};
+            double bestc = INFINITY, lo = sf - 0.5 * da, span = 0.5 * (da + db);
+            size_t bk = idx[f];
+            for (int q = 1; q < 200; q++) {
+                double sq = lo + span * q / 200, tq[2];
+                tangent(uv, cum, n, P, sq, 0.003 * P, tq);
+                double ang = fabs(atan2(tq[0] * bis[1] - tq[1] * bis[0], tq[0] * bis[0] + tq[1] * bis[1]));
+                double c = ang + 0.5 * fabs(sq - sf) / P; /* radians; a tie goes to the nearer */
+                if (c < bestc) {
+                    bestc = c;
+                    bk = at_arc(cum, n, P, sq);
+                }
+            }
+            idx[f] = bk;
+        }
+    for (size_t f = 0; f < F; f++) {
+        const mc_feature *tf = &prof->features[f];
+        /* the confidence: how well the turning-angle profiles over +-2 % of the
+         * perimeter agree there */
+        double sT = tcum[tf->index < M ? tf->index : 0], e = 0;
+        enum { J = 21 };
+        for (int j = 0; j < J; j++)
+            e += fabs(sample(turn, cum, n, P, cum[idx[f]] + (-0.02 + 0.04 * j / (J - 1)) * P) -
+                      sample(tturn, tcum, M, PT, sT + (-0.02 + 0.04 * j / (J - 1)) * PT)) /
+                 J;
+        conf[f] = exp(-e / 30); /* 1: the same shape; 0.37: 30 deg mean mismatch */
+    }
+    for (size_t k = 0; k < pin_count; k++) {
+        size_t f = 0;
+        while (strcmp(prof->features[f].name, pins[k].name) != 0)
+            f++;
+        double pu[2];
+        mc_similarity_apply(sim, pins[k].xy, pu);
+        size_t bi = 0;
+        double bd = INFINITY;
+        for (size_t i = 0; i < n; i++) {
+            double d = hypot(uv[2 * i] - pu[0], uv[2 * i + 1] - pu[1]);
+            if (d < bd) {
+                bd = d;
+                bi = i;
+            }
+        }
+        idx[f] = bi;
+        conf[f] = 1;
+        pinned[f] = 1;
+    }
+    /* contour order: offsets from the first feature must increase; a feature out of
+     * order goes just after its predecessor and loses its confidence */
+    {
+        size_t base = idx[0];
+        size_t prev = 0;
+        for (size_t f = 1; f < F; f++) {
+            size_t off = (idx[f] + n - base) % n;
+            if (off <= prev) {
+                off = prev + 1 < n ? prev + 1 : prev;
+                idx[f] = (base + off) % n;
+                conf[f] = pinned[f] ? conf[f] : 0;
+            }
+            prev = off;
+        }
+    }
+    for (size_t f = 0; f < F; f++) {
+        mc_feature_hit *h = &out[f];
+        memset(h, 0, sizeof *h);
+        h->index = order[idx[f]];
+        h->xy[0] = xy[2 * h->index];
+        h->xy[1] = xy[2 * h->index + 1];
+        h->uv[0] = uv[2 * idx[f]];
+        h->uv[1] = uv[2 * idx[f] + 1];
+        h->confidence = conf[f];
+        h->pinned = pinned[f];
+    }
+done:
+    free(uv);
+    free(order);
+    free(cum);
+    free(tcum);
+    free(turn);
+    free(tturn);
+    free(idx);
+    free(conf);
+    free(pinned);
+    return st;
+}

@@ -1,0 +1,389 @@
+/* The whole fit, frame after frame: align, assign, CB1, DFFD, morph of every node with
+ * rigid wheels and fixed sets, quality after. The live loop and the offline run call
+ * the same mc_fit_frame. Depends on mc/morph.h. */
+#include "morph_internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void mc_fit_free(mc_fit *fit)
+{
+    if (!fit)
+        return;
+    mc_mesh_free(&fit->morphed);
+    mc_lattice_free(&fit->lattice);
+    free(fit->cb1);
+    free(fit->hits);
+    free(fit->dev);
+    free(fit->wheel_of_node);
+    free(fit->node_fixed);
+    free(fit->q_before);
+    free(fit->q_after);
+    memset(fit, 0, sizeof *fit);
+}
+
+void mc_fit_analyze_defaults(mc_analyze_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->view = MC_VIEW_AUTO;
+    o->up_axis = -1;
+    o->cb0.l = 20;
+    o->cb0.m = 8;
+    o->cb0.n = 2;
+    o->cb0.basis = MC_BASIS_BSPLINE;
+    o->cb0.polygon_points = 480;
+}
+
+static mc_status lattice_copy(mc_lattice *dst, const mc_lattice *src)
+{
+    mc_status st = mc_lattice_init(dst, src->l, src->m, src->n, src->basis, src->origin,
+                                   (const double(*)[3])src->axis, src->size);
+    if (!st)
+        memcpy(dst->ctrl, src->ctrl, sizeof(double) * 3 * (size_t)src->l * src->m * src->n);
+    return st;
+}
+
+mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profile *prof, const mc_fit_params *params)
+{
+    if (!fit || !tmpl || !prof || !prof->cb0.lattice.ctrl || !prof->cb0.polygon.count || !tmpl->node_count)
+        return MC_ERR_INVALID_ARG;
+    memset(fit, 0, sizeof *fit);
+    fit->tmpl = tmpl;
+    fit->prof = prof;
+    mc_status st = mc_mesh_copy(&fit->morphed, tmpl);
+    if (!st)
+        st = lattice_copy(&fit->lattice, &prof->cb0.lattice);
+    size_t F = prof->feature_count, S = prof->cb0.segment_count, NP = prof->cb0.polygon.count;
+    if (!st) {
+        fit->cb1 = malloc(2 * NP * sizeof *fit->cb1);
+        fit->hits = calloc(F ? F : 1, sizeof *fit->hits);
+        fit->dev = calloc(S ? S : 1, sizeof *fit->dev);
+        fit->wheel_of_node = malloc(tmpl->node_count);
+        fit->node_fixed = calloc(tmpl->node_count, 1);
+        fit->q_before = calloc(tmpl->part_count + 1, sizeof *fit->q_before);
+        fit->q_after = calloc(tmpl->part_count + 1, sizeof *fit->q_after);
+        if (!fit->cb1 || !fit->hits || !fit->dev || !fit->wheel_of_node || !fit->node_fixed || !fit->q_before ||
+            !fit->q_after)
+            st = MC_ERR_NOMEM;
+    }
+    if (st) {
+        mc_fit_free(fit);
+        return st;
+    }
+    /* wheels: parts named wheel_*, each moved rigidly with its centre */
+    memset(fit->wheel_of_node, -1, tmpl->node_count);
+    for (size_t p = 0; p < tmpl->part_count && fit->wheel_parts < 8; p++)
+        if (strncmp(tmpl->parts[p].name, "wheel_", 6) == 0)
+            fit->wheel_part_id[fit->wheel_parts++] = tmpl->parts[p].id;
+    for (size_t e = 0; e < tmpl->elem_count; e++)
+        for (int w = 0; w < fit->wheel_parts; w++)
+            if (tmpl->elem_part[e] == fit->wheel_part_id[w])
+                for (size_t c = tmpl->elem_start[e]; c < tmpl->elem_start[e + 1]; c++)
+                    fit->wheel_of_node[tmpl->conn[c]] = (signed char)w;
+    for (int w = 0; w < fit->wheel_parts; w++) {
+        double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+        for (size_t i = 0; i < tmpl->node_count; i++)
+            if (fit->wheel_of_node[i] == w)
+                for (int d = 0; d < 3; d++) {
+                    lo[d] = fmin(lo[d], tmpl->xyz[3 * i + d]);
+                    hi[d] = fmax(hi[d], tmpl->xyz[3 * i + d]);
+                }
+        for (int d = 0; d < 3; d++)
+            fit->wheel_centre[w][d] = 0.5 * (lo[d] + hi[d]);
+        /* its radius in the view plane: the farthest node from the centre, projected */
+        double c[2], r = 0;
+        mc_view_project(&prof->view, fit->wheel_centre[w], c);
+        for (size_t i = 0; i < tmpl->node_count; i++)
+            if (fit->wheel_of_node[i] == w) {
+                double q[2];
+                mc_view_project(&prof->view, tmpl->xyz + 3 * i, q);
+                r = fmax(r, hypot(q[0] - c[0], q[1] - c[1]));
+            }
+        fit->wheel_radius[w] = r;
+    }
+    if (params)
+        for (size_t k = 0; k < params->fixed_set_count; k++) {
+            long s = mc_mesh_find_set(tmpl, params->fixed_sets[k]);
+            if (s < 0) {
+                mc_fit_free(fit);
+                return MC_ERR_INVALID_ARG;
+            }
+            for (size_t q = 0; q < tmpl->sets[s].count; q++)
+                fit->node_fixed[tmpl->sets[s].nodes[q]] = 1;
+        }
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < prof->contour.count; i++) {
+        lo = fmin(lo, prof->contour.uv[2 * i]);
+        hi = fmax(hi, prof->contour.uv[2 * i]);
+    }
+    fit->length = hi - lo;
+    st = mc_quality_summarize(tmpl, params ? &params->limits : NULL, fit->q_before);
+    if (st)
+        mc_fit_free(fit);
+    return st;
+}
+
+/* the (u, v) of the view plane as a 3-D point on the centre plane */
+static void view_point(const mc_view *v, const double uv[2], double p[3])
+{
+    for (int d = 0; d < 3; d++)
+        p[d] = v->origin[d] + uv[0] * v->u[d] + uv[1] * v->v[d];
+}
+
+/* mean and largest distance of polygon points [a, a + cnt) to the closed polyline */
+static void seg_deviation(const double *pts, size_t a, size_t cnt, const double *poly, size_t n, double *mean,
+                          double *mx)
+{
+    double s = 0, w = 0;
+    for (size_t q = 0; q < cnt; q++) {
+        double d = mc__polyline_distance(poly, n, pts + 2 * (a + q), NULL, NULL);
+        s += d;
+        w = fmax(w, d);
+    }
+    *mean = cnt ? s / (double)cnt : 0;
+    *mx = w;
+}
+
+static int wheelbase_px(const mc_template_profile *prof, const mc_feature_hit *hits, double *px, double *units)
+{
+    static const char *names[4] = {"front_arch_front", "front_arch_rear", "rear_arch_front", "rear_arch_rear"};
+    int at[4];
+    for (int k = 0; k < 4; k++) {
+        at[k] = -1;
+        for (size_t f = 0; f < prof->feature_count; f++)
+            if (strcmp(prof->features[f].name, names[k]) == 0)
+                at[k] = (int)f;
+        if (at[k] < 0)
+            return -1;
+    }
+    double ix[2], iy[2], tu[2], tv[2];
+    for (int a = 0; a < 2; a++) {
+        ix[a] = 0.5 * (hits[at[2 * a]].xy[0] + hits[at[2 * a + 1]].xy[0]);
+        iy[a] = 0.5 * (hits[at[2 * a]].xy[1] + hits[at[2 * a + 1]].xy[1]);
+        tu[a] = 0.5 * (prof->features[at[2 * a]].uv[0] + prof->features[at[2 * a + 1]].uv[0]);
+        tv[a] = 0.5 * (prof->features[at[2 * a]].uv[1] + prof->features[at[2 * a + 1]].uv[1]);
+    }
+    *px = hypot(ix[1] - ix[0], iy[1] - iy[0]);
+    *units = hypot(tu[1] - tu[0], tv[1] - tv[0]);
+    return *px > 0 && *units > 0 ? 0 : -1;
+}
+
+mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_params *params)
+{
+    if (!fit || !fit->tmpl || !xy || n < 8)
+        return MC_ERR_INVALID_ARG;
+    mc_fit_params p;
+    memset(&p, 0, sizeof p);
+    if (params)
+        p = *params;
+    const mc_template_profile *prof = fit->prof;
+    const mc_mesh *T = fit->tmpl;
+    size_t F = prof->feature_count, S = prof->cb0.segment_count, NP = prof->cb0.polygon.count;
+    double t0 = mc__now_ms();
+    mc_align_params ap = p.align;
+    if (ap.scale_mode == MC_SCALE_WHEELBASE)
+        ap.scale_mode = MC_SCALE_LENGTH; /* first by length, to find the arches */
+    mc_status st = mc_align(xy, n, &prof->contour, &ap, &fit->sim, &fit->align_rms);
+    if (st)
+        return st;
+    double t1 = mc__now_ms();
+    size_t bad = 0;
+    st = mc_features_assign(prof, xy, n, &fit->sim, p.pins, p.pin_count, fit->hits, &bad);
+    if (!st && p.align.scale_mode == MC_SCALE_WHEELBASE) {
+        double px, units;
+        if (wheelbase_px(prof, fit->hits, &px, &units))
+            return MC_ERR_UNSUPPORTED; /* the template has no arch codes */
+        ap.scale_mode = MC_SCALE_CALIB;
+        ap.units_per_px = units / px;
+        ap.facing = fit->sim.mirrored ? MC_FACING_MIRRORED : MC_FACING_SAME;
+        st = mc_align(xy, n, &prof->contour, &ap, &fit->sim, &fit->align_rms);
+        if (!st)
+            st = mc_features_assign(prof, xy, n, &fit->sim, p.pins, p.pin_count, fit->hits, &bad);
+    }
+    if (st)
+        return st;
+    double t2 = mc__now_ms();
+    st = mc_cb1_build(prof, xy, n, &fit->sim, fit->hits, fit->cb1);
+    if (st)
+        return st;
+    double t3 = mc__now_ms();
+    /* the aligned image contour, resampled, for the deviations */
+    const size_t K = 1500;
+    double *img = malloc(2 * (K > n ? K : n) * sizeof *img), *al = malloc(2 * n * sizeof *al);
+    size_t nfix = 0;
+    for (size_t i = 0; i < T->node_count; i++)
+        nfix += fit->node_fixed[i];
+    size_t fix_step = nfix > 2000 ? nfix / 2000 + 1 : 1, nfix_used = nfix ? (nfix + fix_step - 1) / fix_step : 0;
+    double *pts = malloc(3 * (NP + nfix_used) * sizeof *pts), *duv = malloc(2 * (NP + nfix_used) * sizeof *duv);
+    unsigned char *fx = calloc(NP + nfix_used, 1);
+    if (!img || !al || !pts || !duv || !fx) {
+        free(img);
+        free(al);
+        free(pts);
+        free(duv);
+        free(fx);
+        return MC_ERR_NOMEM;
+    }
+    for (size_t i = 0; i < n; i++)
+        mc_similarity_apply(&fit->sim, xy + 2 * i, al + 2 * i);
+    size_t KI = K < n ? K : n;
+    mc__resample_closed(al, n, KI, img);
+    const double *P0 = prof->cb0.polygon.uv;
+    for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
+        seg_deviation(P0, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].before_mean,
+                      &fit->dev[k].before_max);
+    /* DFFD: CB0's polygon onto CB1, fixed nodes stay */
+    memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
+           sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
+    for (size_t q = 0; q < NP; q++) {
+        view_point(&prof->view, P0 + 2 * q, pts + 3 * q);
+        duv[2 * q] = fit->cb1[2 * q] - P0[2 * q];
+        duv[2 * q + 1] = fit->cb1[2 * q + 1] - P0[2 * q + 1];
+    }
+    size_t np = NP, seen = 0;
+    for (size_t i = 0; i < T->node_count; i++)
+        if (fit->node_fixed[i] && seen++ % fix_step == 0 && np < NP + nfix_used) {
+            memcpy(pts + 3 * np, T->xyz + 3 * i, 3 * sizeof(double));
+            duv[2 * np] = duv[2 * np + 1] = 0;
+            fx[np++] = 1;
+        }
+    st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
+    double t4 = mc__now_ms();
+    if (!st) {
+        /* every body node by the FFD; fixed nodes stay; wheels move with their centres */
+        double *X = fit->morphed.xyz;
+        const double *X0 = T->xyz;
+        const mc_lattice *L = &fit->lattice;
+        const signed char *wn = fit->wheel_of_node;
+        const unsigned char *nf = fit->node_fixed;
+#pragma omp parallel for schedule(static) if (T->node_count > 20000)
+        for (long i = 0; i < (long)T->node_count; i++) {
+            if (wn[i] >= 0 || nf[i]) {
+                memcpy(X + 3 * i, X0 + 3 * i, 3 * sizeof(double));
+                continue;
+            }
+            mc_lattice_eval(L, X0 + 3 * i, X + 3 * i);
+        }
+        /* each wheel: its own similarity (a shift and a uniform scale in the view plane,
+         * its shape kept) carrying its stretch of CB0's polygon, the tyre's outline, onto
+         * CB1 in the least-squares sense; with too few points on it, it moves with the
+         * map at its centre */
+        const mc_view *vw = &prof->view;
+        for (int w = 0; w < fit->wheel_parts; w++) {
+            const double *c0 = fit->wheel_centre[w];
+            double cuv[2], c1[3];
+            mc_view_project(vw, c0, cuv);
+            double r = fit->wheel_radius[w];
+            double Suu = 0, Su = 0, Sv = 0, Sq = 0, Sqd = 0, Sdu = 0, Sdv = 0;
+            size_t cnt = 0;
+            for (size_t q = 0; q < NP; q++) {
+                double du = P0[2 * q] - cuv[0], dv = P0[2 * q + 1] - cuv[1];
+                if (hypot(du, dv) > 1.03 * r || dv > 0)
+                    continue; /* the tyre's lower half only: above, the body hides it */
+                double tu = fit->cb1[2 * q] - cuv[0], tv = fit->cb1[2 * q + 1] - cuv[1];
+                /* model: t = d + s p  (d the shift, s the scale, p relative to the centre) */
+                Suu += du * du + dv * dv;
+                Su += du;
+                Sv += dv;
+                Sq += du * tu + dv * tv;
+                Sdu += tu;
+                Sdv += tv;
+                cnt++;
+            }
+            (void)Sqd;
+            double sc = 1, mu = 0, mv = 0;
+            if (cnt >= 4) {
+                double N = (double)cnt, den = Suu - (Su * Su + Sv * Sv) / N;
+                if (den > 1e-12 * r * r) {
+                    sc = (Sq - (Su * Sdu + Sv * Sdv) / N) / den;
+                    if (sc < 0.7)
+                        sc = 0.7;
+                    if (sc > 1.4)
+                        sc = 1.4;
+                }
+                mu = (Sdu - sc * Su) / N;
+                mv = (Sdv - sc * Sv) / N;
+                for (int d = 0; d < 3; d++)
+                    fit->wheel_move[w][d] = mu * vw->u[d] + mv * vw->v[d];
+            } else {
+                mc_lattice_eval(L, c0, c1);
+                for (int d = 0; d < 3; d++)
+                    fit->wheel_move[w][d] = c1[d] - c0[d];
+            }
+            fit->wheel_scale[w] = sc;
+        }
+        for (size_t i = 0; i < T->node_count; i++)
+            if (wn[i] >= 0 && !nf[i]) {
+                int w = wn[i];
+                const double *c0 = fit->wheel_centre[w];
+                /* in the view plane scaled about the centre; across (w) as it was */
+                double r[3], ru = 0, rv = 0;
+                for (int d = 0; d < 3; d++)
+                    r[d] = X0[3 * i + d] - c0[d];
+                for (int d = 0; d < 3; d++) {
+                    ru += r[d] * vw->u[d];
+                    rv += r[d] * vw->v[d];
+                }
+                double k = fit->wheel_scale[w] - 1;
+                for (int d = 0; d < 3; d++)
+                    X[3 * i + d] = X0[3 * i + d] + fit->wheel_move[w][d] + k * (ru * vw->u[d] + rv * vw->v[d]);
+            }
+        /* deviation after: the morphed control polygon against the image contour */
+        double *P1 = malloc(2 * NP * sizeof *P1);
+        if (P1) {
+            for (size_t q = 0; q < NP; q++) {
+                double m3[3];
+                mc_lattice_eval(L, pts + 3 * q, m3);
+                mc_view_project(&prof->view, m3, P1 + 2 * q);
+            }
+            for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
+                seg_deviation(P1, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].after_mean,
+                              &fit->dev[k].after_max);
+            free(P1);
+        } else {
+            st = MC_ERR_NOMEM;
+        }
+    }
+    double t5 = mc__now_ms();
+    if (!st)
+        st = mc_quality_summarize(&fit->morphed, &p.limits, fit->q_after);
+    double t6 = mc__now_ms();
+    free(img);
+    free(al);
+    free(pts);
+    free(duv);
+    free(fx);
+    (void)F;
+    fit->ms_align = t1 - t0;
+    fit->ms_features = t2 - t1;
+    fit->ms_cb1 = t3 - t2;
+    fit->ms_dffd = t4 - t3;
+    fit->ms_apply = t5 - t4;
+    fit->ms_quality = t6 - t5;
+    if (st)
+        return st;
+    fit->frames++;
+    const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
+    fit->inverted = (int)((qa->inverted + qa->collapsed) - (qb->inverted + qb->collapsed));
+    if (fit->inverted < 0)
+        fit->inverted = 0;
+    return fit->inverted ? MC_ERR_NUMERIC : MC_OK;
+}
+
+mc_status mc_morph_apply(const mc_lattice *cb0, const mc_lattice *cb1, double *xyz, size_t count)
+{
+    if (!cb0 || !cb1 || !cb0->ctrl || !cb1->ctrl || (count && !xyz) || cb0->l != cb1->l || cb0->m != cb1->m ||
+        cb0->n != cb1->n || cb0->basis != cb1->basis || memcmp(cb0->origin, cb1->origin, sizeof cb0->origin) ||
+        memcmp(cb0->axis, cb1->axis, sizeof cb0->axis) || memcmp(cb0->size, cb1->size, sizeof cb0->size))
+        return MC_ERR_INVALID_ARG;
+#pragma omp parallel for schedule(static) if (count > 20000)
+    for (long i = 0; i < (long)count; i++) {
+        double *p = xyz + 3 * (size_t)i, a[3], b[3];
+        mc_lattice_eval(cb0, p, a);
+        mc_lattice_eval(cb1, p, b);
+        for (int d = 0; d < 3; d++)
+            p[d] += b[d] - a[d];
+    }
+    return MC_OK;
+}
