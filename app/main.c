@@ -1,4 +1,5 @@
-/* morphcam: the command line. Commands of this release: template, convert, info, demo.
+/* morphcam: the command line: template, convert, info, contour, gvf here; run, deform
+ * and demo in run.c.
  * Exit codes: 0 ok, 1 runtime failure, 2 bad usage or bad input.
  * Depends on core (the mc headers) and the app's meshio, io, gltf modules. */
 #include <errno.h>
@@ -20,46 +21,7 @@
 #include "mc/contour.h"
 
 #define MC_VERSION "0.1.0"
-#define EXIT_RUNTIME 1
-#define EXIT_USAGE 2
-
-static int usage_error(const char *cmd, const char *fmt, const char *arg)
-{
-    fprintf(stderr, "morphcam %s: ", cmd);
-    fprintf(stderr, fmt, arg ? arg : "");
-    fprintf(stderr, "\n(see 'morphcam %s --help')\n", cmd);
-    return EXIT_USAGE;
-}
-
-/* Exit code for a status: bad input is 2, the rest 1. */
-static int exit_for(mc_status st)
-{
-    return (st == MC_ERR_FORMAT || st == MC_ERR_UNSUPPORTED || st == MC_ERR_RANGE || st == MC_ERR_INVALID_ARG ||
-            st == MC_ERR_IO)
-               ? EXIT_USAGE
-               : EXIT_RUNTIME;
-}
-
-static int parse_size(const char *s, size_t *out)
-{
-    char *end;
-    errno = 0;
-    unsigned long long v = strtoull(s, &end, 10);
-    if (errno || end == s || *end || v == 0)
-        return 0;
-    *out = (size_t)v;
-    return 1;
-}
-
-static int parse_pos(const char *s, double *out)
-{
-    char *end;
-    double v = strtod(s, &end);
-    if (end == s || *end || !(v > 0) || v > 1e9)
-        return 0;
-    *out = v;
-    return 1;
-}
+#include "cli.h"
 
 static const char *main_help =
     "morphcam " MC_VERSION " - camera-to-mesh capture station\n"
@@ -67,7 +29,9 @@ static const char *main_help =
     "usage: morphcam <command> [options]\n"
     "\n"
     "commands:\n"
-    "  demo                      generate the built-in sedan, its GLB and a summary\n"
+    "  demo                      the main job: the built-in sedan fitted to the bundled photo\n"
+    "  run --template T --image IMG -o DIR  photo to morphed template (GLB, deck, overlay, report)\n"
+    "  deform MESH --lattice cb1.json -o OUT  apply a run's CB0 -> CB1 lattice pair to another mesh\n"
     "  template sedan|leaf -o F  generate a built-in template mesh (any mesh format)\n"
     "  template inspect MESH -o D  PCA frame, side contour, feature codes, control box CB0\n"
     "  convert IN OUT            convert between mesh formats (decks keep every line)\n"
@@ -786,64 +750,6 @@ static int cmd_template(int argc, char **argv)
 
 /* ---- demo ---- */
 
-static int cmd_demo(int argc, char **argv)
-{
-    const char *dir = "out/demo";
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            printf("usage: morphcam demo [-o DIR]\n\nRuns the main job on the embedded default: generates the\n"
-                   "built-in sedan as an LS-DYNA deck and a GLB and writes its summary (default DIR out/demo).\n");
-            return 0;
-        }
-        if (!strcmp(argv[i], "-o") && i + 1 < argc)
-            dir = argv[++i];
-        else
-            return usage_error("demo", "unknown option '%s'", argv[i]);
-    }
-    char msg[600];
-    mc_status st = mc_io_mkdirs(dir, msg, sizeof msg);
-    if (st) {
-        fprintf(stderr, "morphcam demo: %s\n", msg);
-        return EXIT_RUNTIME;
-    }
-    mc_mesh m;
-    memset(&m, 0, sizeof m);
-    st = mc_template_sedan(NULL, &m);
-    if (st) {
-        fprintf(stderr, "morphcam demo: cannot build the sedan: %s\n", mc_status_str(st));
-        return EXIT_RUNTIME;
-    }
-    char path_k[4200], path_glb[4200], path_info[4200];
-    snprintf(path_k, sizeof path_k, "%s/sedan.k", dir);
-    snprintf(path_glb, sizeof path_glb, "%s/sedan.glb", dir);
-    snprintf(path_info, sizeof path_info, "%s/info.txt", dir);
-    const char *extras = "{\"morphcam\":{\"version\":\"" MC_VERSION "\",\"command\":\"demo\",\"template\":\"sedan\"}}";
-    if ((st = mc_save_mesh(path_k, &m, NULL, NULL, msg, sizeof msg)) ||
-        (st = mc_save_mesh(path_glb, &m, NULL, extras, msg, sizeof msg))) {
-        fprintf(stderr, "morphcam demo: %s\n", msg);
-        mc_mesh_free(&m);
-        return EXIT_RUNTIME;
-    }
-    char *text = NULL;
-    size_t tl = 0;
-    FILE *mf = open_memstream(&text, &tl);
-    if (mf) {
-        print_info(mf, "sedan (built-in)", NULL, &m, MC_FORMAT_LSDYNA);
-        fclose(mf);
-        st = mc_io_write_atomic(path_info, text, tl, msg, sizeof msg);
-        fputs(text, stdout);
-        free(text);
-        if (st) {
-            fprintf(stderr, "morphcam demo: %s\n", msg);
-            mc_mesh_free(&m);
-            return EXIT_RUNTIME;
-        }
-    }
-    mc_mesh_free(&m);
-    printf("\nwrote %s (LS-DYNA deck), %s (glTF), %s\n", path_k, path_glb, path_info);
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -870,7 +776,11 @@ int main(int argc, char **argv)
     if (!strcmp(c, "gvf"))
         return cmd_gvf(argc - 1, argv + 1);
     if (!strcmp(c, "demo"))
-        return cmd_demo(argc - 1, argv + 1);
+        return mc_cmd_demo(argc - 1, argv + 1);
+    if (!strcmp(c, "run"))
+        return mc_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(c, "deform"))
+        return mc_cmd_deform(argc - 1, argv + 1);
     fprintf(stderr, "morphcam: unknown command '%s'\n\n%s", c, main_help);
     return EXIT_USAGE;
 }

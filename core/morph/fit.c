@@ -33,6 +33,7 @@ void mc_fit_analyze_defaults(mc_analyze_options *o)
     o->cb0.n = 2;
     o->cb0.basis = MC_BASIS_BSPLINE;
     o->cb0.polygon_points = 480;
+    o->contour.max_cells = 400000; /* about 1100 cells along a car: 0.09 % of its length each */
 }
 
 static mc_status lattice_copy(mc_lattice *dst, const mc_lattice *src)

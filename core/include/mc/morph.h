@@ -174,7 +174,8 @@ typedef struct mc_fit {
 
 /** The template analysis the fit wants, in o (zeroed first): view side (plan for a
  *  flat template), the mesh's up axis, CB0 a 20 x 8 x 2 cubic B-spline lattice with a
- *  480-point control polygon (finer and more local than the inspection default). */
+ *  480-point control polygon (finer and more local than the inspection default), the
+ *  contour raster capped at 400 000 cells. */
 void mc_fit_analyze_defaults(mc_analyze_options *o);
 
 /** Prepares the fit of a template (mesh and its profile, which must outlive the fit):
