@@ -662,11 +662,13 @@ static int cmd_template(int argc, char **argv)
         return cmd_inspect(argc - 1, argv + 1);
     if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
         printf("usage: morphcam template sedan|leaf -o FILE [--nodes N] [--length MM] [--width MM]\n"
-               "                         [--height MM] [--wheelbase MM]\n\n"
+               "                         [--height MM] [--wheelbase MM] [--open-arches]\n\n"
                "Generates a built-in template in millimetres:\n"
                "  sedan  quad shell body (parts front_bumper, hood, windshield, roof, backlight, deck_lid,\n"
                "         rear_bumper, front_fender, front_door, rear_door, rear_quarter, greenhouse), wheel\n"
-               "         arches cut out, feature codes as node sets; --nodes 3000 .. 20000000 (default 100000)\n"
+               "         arches cut out, feature codes as node sets, four wheels as rigid parts wheel_fl,\n"
+               "         wheel_fr, wheel_rl, wheel_rr (--open-arches: none, a clay buck); --nodes 3000 ..\n"
+               "         20000000 (default 100000)\n"
                "  leaf   triangle shell blade in the x-y plane, node sets base and tip (default 20000 nodes)\n"
                "FILE may be any mesh format (.k .bdf .inp .obj .stl .glb .gltf).\n"
                "'morphcam template inspect MESH -o DIR' analyses a template (see its --help).\n");
@@ -685,6 +687,8 @@ static int cmd_template(int argc, char **argv)
         if (!strcmp(a, "-o") && v) {
             out = v;
             i++;
+        } else if (!strcmp(a, "--open-arches")) {
+            sp.open_arches = 1;
         } else if (!strcmp(a, "--nodes") && v) {
             if (!parse_size(v, &nodes) || nodes < 3000 || nodes > 20000000)
                 return usage_error("template", "--nodes wants a count from 3000 to 20000000, not '%s'", v);

@@ -92,6 +92,19 @@ mc_status mc_pipeline_open(mc_pipeline *p, const char *spec, const mc_pipeline_o
         mc_pipeline_close(p);
         return MC_ERR_UNSUPPORTED;
     }
+    for (size_t k = 0; k < p->opt.fit.pin_count; k++) {
+        size_t f = 0;
+        while (f < p->prof.feature_count && strcmp(p->prof.features[f].name, p->opt.fit.pins[k].name))
+            f++;
+        if (f == p->prof.feature_count) {
+            int n = snprintf(msg, cap, "pin '%s' names no feature of %s; its features are:", p->opt.fit.pins[k].name,
+                             p->template_name);
+            for (size_t q = 0; q < p->prof.feature_count && n > 0 && (size_t)n < cap; q++)
+                n += snprintf(msg + n, cap - (size_t)n, " %s", p->prof.features[q].name);
+            mc_pipeline_close(p);
+            return MC_ERR_INVALID_ARG;
+        }
+    }
     st = mc_fit_init(&p->fit, &p->tmpl.mesh, &p->prof, &p->opt.fit);
     if (st) {
         snprintf(msg, cap, "%s: %s", spec,

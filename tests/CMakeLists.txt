@@ -56,5 +56,5 @@ set_tests_properties(test_headers PROPERTIES LABELS unit)
 
 # The command line on real files, with the Khronos validator on every GLB written.
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/cli.sh $<TARGET_FILE:morphcam>
-         ${CMAKE_SOURCE_DIR}/tools ${MC_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/cli)
+         ${CMAKE_SOURCE_DIR}/tools ${MC_SHARED_DATA} ${CMAKE_CURRENT_BINARY_DIR}/cli $<TARGET_FILE:studio_frame>)
 set_tests_properties(cli PROPERTIES LABELS golden SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -2,9 +2,9 @@
 # The command line on real files: templates at default and 1M-node density, decks
 # converted to themselves byte for byte, every GLB through the Khronos validator, and
 # bad input with its exit code and a message naming the file (and line).
-# usage: cli.sh MORPHCAM TOOLS_DIR SHARED_DATA OUT_DIR
+# usage: cli.sh MORPHCAM TOOLS_DIR SHARED_DATA OUT_DIR STUDIO_FRAME
 set -u
-M=$1 TOOLS=$2 DATA=$3 OUT=$4
+M=$1 TOOLS=$2 DATA=$3 OUT=$4 STUDIO=$5
 rm -rf "$OUT" && mkdir -p "$OUT" && cd "$OUT" || exit 1
 fail=0
 check() { # check WHAT CONDITION...
@@ -65,10 +65,15 @@ validate *.glb sedan.gltf
 # template inspect: profile.json and profile.png; edited feature pins; detected features
 check "inspect sedan" "$M" template inspect sedan.k -o insp_sedan
 check "profile.json and profile.png written" [ -s insp_sedan/profile.json ] && [ -s insp_sedan/profile.png ]
-check "profile.json parses and has the 15 codes" node -e '
+check "profile.json parses and has 13 codes (the arch tops hide behind the wheels)" node -e '
   const p = JSON.parse(require("fs").readFileSync("insp_sedan/profile.json"));
   const names = p.features.map((f) => f.name);
-  if (names.length !== 15 || !names.includes("roof_front") || p.cb0.counts.join() !== "12,6,2") process.exit(1);'
+  if (names.length !== 13 || !names.includes("roof_front") || names.includes("front_arch") || p.cb0.counts.join() !== "12,6,2") process.exit(1);'
+check "template sedan --open-arches" "$M" template sedan --open-arches -o buck.k
+check "inspect the open-arch buck" "$M" template inspect buck.k -o insp_buck
+check "the buck shows all 15 codes" node -e '
+  const p = JSON.parse(require("fs").readFileSync("insp_buck/profile.json"));
+  process.exit(p.features.length === 15 && p.features.some((f) => f.name === "front_arch") ? 0 : 1)'
 node -e '
   const p = JSON.parse(require("fs").readFileSync("insp_sedan/profile.json"));
   const f = p.features.find((f) => f.name === "nose");
@@ -110,6 +115,70 @@ check "nothing written for a blank frame" [ ! -e blank.csv ]
 head -c 2000 /dev/urandom >noise.png
 expect_exit 2 "noise.png" "$M" contour noise.png -o n.csv
 expect_exit 2 "not a Portable Float Map" "$M" gvf --edge noise.png -o x.pfm
+
+# fit and morph: the whole run on the bundled studio photo (a generated coupe), the
+# demo, the morphed deck against the template's (only coordinates may differ), deform
+# with the saved lattice, bad input
+PHOTO="$TOOLS/../data/samples/studio_coupe.png"
+check "run --template sedan" "$M" run --template sedan --image "$PHOTO" -o run_sedan
+check "run wrote its six files" sh -c 'for f in model.glb model.k contour.csv overlay.png cb1.json report.json; do [ -s run_sedan/$f ] || exit 1; done'
+validate run_sedan/model.glb
+check "model.glb has the wheels as nodes wheel_*" node -e '
+  const b = require("fs").readFileSync("run_sedan/model.glb"); const n = b.readUInt32LE(12);
+  const j = JSON.parse(b.slice(20, 20 + n).toString());
+  const w = j.nodes.filter(x => /^wheel_/.test(x.name)); process.exit(w.length === 4 ? 0 : 1)'
+check "report.json: status ok, 13 features with confidence, deviations, quality, times" node -e '
+  const r = JSON.parse(require("fs").readFileSync("run_sedan/report.json"));
+  const ok = r.status === "ok" && r.features.length === 13 && r.features.every(f => f.confidence >= 0 && f.confidence <= 1)
+    && r.deviation.length === 13 && r.quality.after.length === r.quality.before.length && r.times_ms.fit.dffd >= 0
+    && r.quality.inverted_by_morph === 0 && r.alignment.facing === "left";
+  process.exit(ok ? 0 : 1)'
+"$M" template sedan -o tmpl.k >/dev/null
+check "the morphed deck differs from the template only in node coordinates" sh -c '
+  strip() { awk -F, "/^\*/ { node = (\$0 ~ /^\*NODE/) } { if (node && \$0 !~ /^[*$]/) { if (NF > 1) { printf \"%s\", \$1; for (i = 5; i <= NF; i++) printf \",%s\", \$i; print \"\" } else print substr(\$0, 1, 8) } else print }" "$1"; }
+  strip tmpl.k >a.txt; strip run_sedan/model.k >b.txt; cmp -s a.txt b.txt && ! cmp -s tmpl.k run_sedan/model.k'
+check "deform the template with the saved lattice" "$M" deform tmpl.k --lattice run_sedan/cb1.json -o deformed.k
+check "deform moves the body nodes where run did (wheels move rigidly in run)" node -e '
+  const fs = require("fs");
+  const read = f => { const m = new Map(); let node = false;
+    for (const l of fs.readFileSync(f, "utf8").split("\n")) {
+      if (l[0] === "*") { node = l.startsWith("*NODE"); continue; }
+      if (node && l[0] !== "$" && l.length > 8) m.set(+l.slice(0, 8), [+l.slice(8, 24), +l.slice(24, 40), +l.slice(40, 56)]); }
+    return m; };
+  const a = read("deformed.k"), b = read("run_sedan/model.k"); let same = 0, total = 0;
+  for (const [id, p] of a) { const q = b.get(id); total++; if (Math.hypot(p[0]-q[0], p[1]-q[1], p[2]-q[2]) < 1e-6) same++; }
+  process.exit(total > 90000 && same > 0.95 * total ? 0 : 1)'
+check "demo" "$M" demo -o demo_out
+check "demo wrote a morphed sedan" [ -s demo_out/model.glb ] && [ -s demo_out/overlay.png ]
+validate demo_out/model.glb
+check "a generated leaf photo" "$STUDIO" 4 0 3 leaf.png
+check "run the leaf template on it" "$M" run --template leaf --image leaf.png -o run_leaf
+validate run_leaf/model.glb
+if [ -d "$DATA/meshes" ]; then
+  check "deform a real crash deck with the lattice" "$M" deform "$DATA/meshes/lsdyna_car6_crash_lsopt.k" --lattice run_sedan/cb1.json -o car6_deformed.k
+  check "the deformed real deck differs only in node coordinates" sh -c '
+    strip() { awk -F, "/^\*/ { node = (\$0 ~ /^\*NODE/) } { if (node && \$0 !~ /^[*$]/) { if (NF > 1) { printf \"%s\", \$1; for (i = 5; i <= NF; i++) printf \",%s\", \$i; print \"\" } else print substr(\$0, 1, 8) } else print }" "$1"; }
+    strip "$0" >a.txt; strip car6_deformed.k >b.txt; cmp -s a.txt b.txt' "$DATA/meshes/lsdyna_car6_crash_lsopt.k"
+fi
+expect_exit 2 "needs --template" "$M" run --image "$PHOTO" -o x
+expect_exit 2 "missing.png" "$M" run --template sedan --image missing.png -o x
+expect_exit 2 "no object found" "$M" run --template sedan --image blank.ppm -o run_blank
+check "nothing written for a photo without an object" [ ! -e run_blank/model.glb ]
+expect_exit 2 "--mm-per-px" "$M" run --template sedan --image "$PHOTO" --scale calib -o x
+expect_exit 2 "unknown --scale" "$M" run --template sedan --image "$PHOTO" --scale huge -o x
+printf '{"pins": {"nose": [1]}}' >bad_run_pins.json
+expect_exit 2 "bad_run_pins.json: pin \"nose\"" "$M" run --template sedan --image "$PHOTO" --features bad_run_pins.json -o x
+printf '{"pins": {"spoiler": [100, 200]}}' >unknown_pin.json
+expect_exit 2 "spoiler" "$M" run --template sedan --image "$PHOTO" --features unknown_pin.json -o x
+printf '{"counts": [20, 8]}' >bad_lattice.json
+expect_exit 2 "bad_lattice.json: \"counts\"" "$M" deform tmpl.k --lattice bad_lattice.json -o x.k
+expect_exit 2 "a --fixed node set does not exist" "$M" run --template sedan --image "$PHOTO" --fixed no_such_set -o x
+printf '{"pins": {"nose": [150, 470]}}' >pins_run.json
+check "run with a pinned nose and a fixed set" "$M" run --template sedan --image "$PHOTO" --features pins_run.json --fixed tail -o run_pinned
+check "the pin is in the report, on the contour nearest the pixel" node -e '
+  const r = JSON.parse(require("fs").readFileSync("run_pinned/report.json"));
+  const f = r.features.find(x => x.name === "nose");
+  process.exit(f && f.pinned && Math.hypot(f.x_px - 150, f.y_px - 470) < 6 ? 0 : 1)'
 
 # bad input: exit 2, file (and line) named, nothing written
 expect_exit 2 "missing.k" "$M" info missing.k
