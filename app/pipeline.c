@@ -393,6 +393,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON *fit = cJSON_AddObjectToObject(root, "fit");
         cJSON_AddNumberToObject(fit, "residual_mm", p->fit.residual * mm);
         cJSON_AddNumberToObject(fit, "residual_pct", 100 * p->fit.residual / L);
+        cJSON_AddNumberToObject(fit, "dffd_smoothness", p->fit.smooth_used);
         cJSON *wh = cJSON_AddArrayToObject(root, "wheels");
         for (int w = 0; w < p->fit.wheel_parts; w++) {
             cJSON *o = cJSON_CreateObject();

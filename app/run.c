@@ -186,10 +186,14 @@ static int run_job(const char *cmd, run_args *a)
                    qb->max_aspect, qa->max_aspect, qb->min_angle_deg, qa->min_angle_deg, qb->error, qa->error,
                    p.fit.inverted);
             printf("times: template %.0f ms, analysis %.0f ms, image %.0f ms, contour %.0f ms, fit %.0f ms, whole run "
-                   "%.0f ms\n",
-                   p.ms_template, p.ms_analyze, t2 - t1, p.ms_contour, p.ms_fit, total);
-            printf("wrote %s/: %s%s, contour.csv, overlay.png, report.json\n", a->dir,
-                   code ? "" : "model.glb, ", code ? "" : (p.builtin ? "model.k, cb1.json" : "model.*, cb1.json"));
+                   "%.0f ms; DFFD smoothness %g\n",
+                   p.ms_template, p.ms_analyze, t2 - t1, p.ms_contour, p.ms_fit, total, p.fit.smooth_used);
+            if (code)
+                printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph folds elements)\n",
+                       a->dir);
+            else
+                printf("wrote %s/: model.glb, %s, cb1.json, contour.csv, overlay.png, report.json\n", a->dir,
+                       p.builtin ? "model.k" : "model.* (the template's format)");
         }
     }
     mc_image_free(&im);

@@ -234,7 +234,15 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
         seg_deviation(P0, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].before_mean,
                       &fit->dev[k].before_max);
-    /* DFFD: CB0's polygon onto CB1, fixed nodes stay */
+    /* DFFD: CB0's polygon onto CB1, fixed nodes stay. A morph that folds elements is
+     * solved again with ten times the smoothness, up to three times: a smoother map
+     * that misses the contour by more is better than a folded mesh */
+    double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 1e-3;
+    fit->smooth_used = smooth0;
+    double t4 = t3, t5 = t3, t6 = t3;
+    for (int attempt = 0; attempt < 4; attempt++) {
+    p.dffd.smooth = smooth0 * pow(10, attempt);
+    fit->smooth_used = p.dffd.smooth;
     memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
            sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
     for (size_t q = 0; q < NP; q++) {
@@ -243,6 +251,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         duv[2 * q + 1] = fit->cb1[2 * q + 1] - P0[2 * q + 1];
     }
     size_t np = NP, seen = 0;
+    memset(fx, 0, NP + nfix_used);
     for (size_t i = 0; i < T->node_count; i++)
         if (fit->node_fixed[i] && seen++ % fix_step == 0 && np < NP + nfix_used) {
             memcpy(pts + 3 * np, T->xyz + 3 * i, 3 * sizeof(double));
@@ -250,7 +259,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             fx[np++] = 1;
         }
     st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
-    double t4 = mc__now_ms();
+    t4 = mc__now_ms();
     if (!st) {
         /* every body node by the FFD; fixed nodes stay; wheels move with their centres */
         double *X = fit->morphed.xyz;
@@ -346,10 +355,16 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             st = MC_ERR_NOMEM;
         }
     }
-    double t5 = mc__now_ms();
+    t5 = mc__now_ms();
     if (!st)
         st = mc_quality_summarize(&fit->morphed, &p.limits, fit->q_after);
-    double t6 = mc__now_ms();
+    t6 = mc__now_ms();
+    if (st)
+        break;
+    const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
+    if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed)
+        break;
+    }
     free(img);
     free(al);
     free(pts);
@@ -359,7 +374,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     fit->ms_align = t1 - t0;
     fit->ms_features = t2 - t1;
     fit->ms_cb1 = t3 - t2;
-    fit->ms_dffd = t4 - t3;
+    fit->ms_dffd = t4 - t3; /* of the last attempt, with what came before it */
     fit->ms_apply = t5 - t4;
     fit->ms_quality = t6 - t5;
     if (st)

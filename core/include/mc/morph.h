@@ -158,6 +158,8 @@ typedef struct mc_fit {
     mc_similarity sim;
     double align_rms;
     double residual;           /* largest distance of the morphed CB0 polygon to CB1 */
+    double smooth_used;        /* the DFFD smoothness of the result: raised tenfold (up to 1000x)
+                                  while a morph folds elements */
     double length;             /* the template contour's extent along u */
     int wheel_parts;           /* count of wheel_* parts (at most 8), moved rigidly */
     signed char *wheel_of_node; /* wheel (index into wheel_part_id) of each node, -1 for the body */
@@ -187,7 +189,8 @@ mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profil
 void mc_fit_free(mc_fit *fit);
 
 /** One frame: aligns the image contour, assigns the features, builds CB1, solves the
- *  DFFD, morphs every node (wheels rigidly) into fit->morphed and checks its quality.
+ *  DFFD, morphs every node (wheels rigidly) into fit->morphed and checks its quality; a
+ *  morph that folds elements is solved again with ten times the smoothness, up to 1000x.
  *  Returns MC_OK, or MC_ERR_NUMERIC when the morph inverts or collapses an element (the
  *  result is kept for inspection, fit->inverted says how many); other errors as the
  *  steps give them. */

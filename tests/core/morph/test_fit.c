@@ -313,9 +313,174 @@ static void leaf_onto_leaves(void **state)
     ctx_free(&c);
 }
 
+static void spline_through_a_circle(void **state)
+{
+    (void)state;
+    /* 200 points on a circle of radius 100: the periodic spline between them stays on it */
+    enum { N = 200 };
+    double pts[2 * N], s[50], out[100];
+    for (int i = 0; i < N; i++) {
+        double a = 2 * M_PI * i / N;
+        pts[2 * i] = 100 * cos(a);
+        pts[2 * i + 1] = 100 * sin(a);
+    }
+    double P = N * 2 * 100 * sin(M_PI / N); /* the polygon's perimeter: the chord parameter */
+    for (int k = 0; k < 50; k++)
+        s[k] = P * (k + 0.37) / 50;
+    assert_int_equal(mc_spline_closed_eval(pts, N, s, 50, out), MC_OK);
+    for (int k = 0; k < 50; k++)
+        assert_true(fabs(hypot(out[2 * k], out[2 * k + 1]) - 100) < 1e-5);
+    /* repeated points are dropped, too few points refused */
+    double two[6] = {0, 0, 0, 0, 1, 1};
+    assert_int_equal(mc_spline_closed_eval(two, 3, s, 1, out), MC_ERR_NUMERIC);
+    assert_int_equal(mc_spline_closed_eval(pts, 2, s, 1, out), MC_ERR_INVALID_ARG);
+}
+
+static void dffd_reaches_a_reachable_target(void **state)
+{
+    (void)state;
+    /* targets made by a known lattice displacement: the solve finds a map that carries
+     * the points onto them (tiny regulariser), in the plane, the same across w */
+    const double origin[3] = {0, 0, 0}, axis[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, size[3] = {1000, 400, 200};
+    mc_lattice truth, L;
+    assert_int_equal(mc_lattice_init(&truth, 8, 5, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+    assert_int_equal(mc_lattice_init(&L, 8, 5, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+    unsigned seed = 7;
+    for (int j = 0; j < 5; j++)
+        for (int i = 0; i < 8; i++) {
+            double du = 30 * (studio_rand(&seed) - 0.5), dv = 30 * (studio_rand(&seed) - 0.5);
+            for (int k = 0; k < 2; k++) {
+                double *c = truth.ctrl + 3 * ((k * 5 + j) * 8 + i);
+                c[0] += du;
+                c[1] += dv;
+            }
+        }
+    enum { NP = 400 };
+    double pts[3 * NP], duv[2 * NP];
+    for (int q = 0; q < NP; q++) {
+        double *p = pts + 3 * q, m[3];
+        p[0] = 1000 * studio_rand(&seed);
+        p[1] = 400 * studio_rand(&seed);
+        p[2] = 100;
+        mc_lattice_eval(&truth, p, m);
+        duv[2 * q] = m[0] - p[0];
+        duv[2 * q + 1] = m[1] - p[1];
+    }
+    mc_dffd_params dp = {1e-10, 1e-12, 0};
+    double res;
+    assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res), MC_OK);
+    assert_true(res < 1e-3);
+    for (int q = 0; q < NP; q += 37) {
+        double a[3], b[3], p2[3] = {pts[3 * q], pts[3 * q + 1], 10};
+        mc_lattice_eval(&L, pts + 3 * q, a);
+        mc_lattice_eval(&L, p2, b);
+        assert_true(fabs(a[0] - b[0]) < 1e-9 && fabs(a[1] - b[1]) < 1e-9); /* the same across w */
+        assert_true(fabs(a[2] - pts[3 * q + 2]) < 1e-9);                 /* and w untouched */
+    }
+    /* a lattice pair applied to points is the map the solve made */
+    double x[3] = {500, 200, 50}, y[3];
+    mc_lattice_eval(&L, x, y);
+    assert_int_equal(mc_morph_apply(&truth, &truth, x, 1), MC_OK); /* identical pair: no move */
+    assert_true(x[0] == 500 && x[1] == 200 && x[2] == 50);
+    mc_lattice I;
+    assert_int_equal(mc_lattice_init(&I, 8, 5, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+    assert_int_equal(mc_morph_apply(&I, &L, x, 1), MC_OK);
+    assert_true(fabs(x[0] - y[0]) < 1e-9 && fabs(x[1] - y[1]) < 1e-9);
+    mc_lattice other;
+    assert_int_equal(mc_lattice_init(&other, 6, 5, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+    assert_int_equal(mc_morph_apply(&other, &L, x, 1), MC_ERR_INVALID_ARG);
+    mc_lattice_free(&truth);
+    mc_lattice_free(&L);
+    mc_lattice_free(&I);
+    mc_lattice_free(&other);
+}
+
+static void bad_input_is_refused(void **state)
+{
+    (void)state;
+    tmpl_ctx c;
+    ctx_init(&c, 1);
+    double sq[16] = {0, 0, 10, 0, 20, 0, 20, 10, 20, 20, 10, 20, 0, 20, 0, 10};
+    mc_similarity sim;
+    double rms;
+    assert_int_equal(mc_align(sq, 3, &c.prof.contour, NULL, &sim, &rms), MC_ERR_INVALID_ARG);
+    sq[5] = NAN;
+    assert_int_equal(mc_align(sq, 8, &c.prof.contour, NULL, &sim, &rms), MC_ERR_NUMERIC);
+    sq[5] = 0;
+    mc_align_params ap;
+    memset(&ap, 0, sizeof ap);
+    ap.scale_mode = MC_SCALE_CALIB; /* without a scale */
+    assert_int_equal(mc_align(sq, 8, &c.prof.contour, &ap, &sim, &rms), MC_ERR_NUMERIC);
+    assert_int_equal(mc_align(sq, 8, &c.prof.contour, NULL, &sim, &rms), MC_OK);
+    mc_feature_pin pins[2] = {{"tip", {20, 10}}, {"stalk", {0, 0}}};
+    mc_feature_hit hits[8];
+    size_t bad = 99;
+    assert_int_equal(mc_features_assign(&c.prof, sq, 8, &sim, pins, 2, hits, &bad), MC_ERR_INVALID_ARG);
+    assert_int_equal(bad, 1);
+    assert_int_equal(mc_fit_frame(&c.fit, sq, 3, NULL), MC_ERR_INVALID_ARG);
+    /* the scale by wheelbase needs arch codes the leaf has not */
+    mc_fit_params fp;
+    memset(&fp, 0, sizeof fp);
+    fp.align.scale_mode = MC_SCALE_WHEELBASE;
+    assert_int_equal(mc_fit_frame(&c.fit, sq, 8, &fp), MC_ERR_UNSUPPORTED);
+    const char *missing[1] = {"no_such_set"};
+    fp.fixed_sets = missing;
+    fp.fixed_set_count = 1;
+    mc_fit f2;
+    assert_int_equal(mc_fit_init(&f2, &c.mesh, &c.prof, &fp), MC_ERR_INVALID_ARG);
+    ctx_free(&c);
+}
+
+static void the_lattice_pair_is_the_fit(void **state)
+{
+    (void)state;
+    /* the saved pair (CB0, CB1) applied to the template gives the fit's body nodes */
+    tmpl_ctx c;
+    ctx_init(&c, 0);
+    studio p = {1280, 720, 3, 0, 5, 0, 1, 90, 0.008, 0.7};
+    fit_score s;
+    assert_true(fit_one(&c, &p, &s));
+    double *x = malloc(3 * c.mesh.node_count * sizeof *x);
+    memcpy(x, c.mesh.xyz, 3 * c.mesh.node_count * sizeof *x);
+    assert_int_equal(mc_morph_apply(&c.prof.cb0.lattice, &c.fit.lattice, x, c.mesh.node_count), MC_OK);
+    size_t body = 0;
+    double worst = 0;
+    for (size_t i = 0; i < c.mesh.node_count; i++)
+        if (c.fit.wheel_of_node[i] < 0) {
+            body++;
+            for (int d = 0; d < 3; d++)
+                worst = fmax(worst, fabs(x[3 * i + d] - c.fit.morphed.xyz[3 * i + d]));
+        }
+    assert_true(body > 90000);
+    assert_true(worst < 1e-9);
+    /* the wheels moved as wholes: distances between their nodes scaled by one factor */
+    for (int w = 0; w < c.fit.wheel_parts; w++) {
+        size_t a = SIZE_MAX, b = SIZE_MAX;
+        for (size_t i = 0; i < c.mesh.node_count && b == SIZE_MAX; i++)
+            if (c.fit.wheel_of_node[i] == w) {
+                if (a == SIZE_MAX)
+                    a = i;
+                else if (fabs(c.mesh.xyz[3 * i + 1] - c.mesh.xyz[3 * a + 1]) < 1e-9 &&
+                         hypot(c.mesh.xyz[3 * i] - c.mesh.xyz[3 * a], c.mesh.xyz[3 * i + 2] - c.mesh.xyz[3 * a + 2]) > 50)
+                    b = i;
+            }
+        assert_true(b != SIZE_MAX);
+        const double *A0 = c.mesh.xyz + 3 * a, *B0 = c.mesh.xyz + 3 * b, *A1 = c.fit.morphed.xyz + 3 * a,
+                     *B1 = c.fit.morphed.xyz + 3 * b;
+        double d0 = hypot(B0[0] - A0[0], B0[2] - A0[2]), d1 = hypot(B1[0] - A1[0], B1[2] - A1[2]);
+        assert_true(fabs(d1 / d0 - c.fit.wheel_scale[w]) < 1e-9);
+    }
+    free(x);
+    ctx_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(spline_through_a_circle),
+        cmocka_unit_test(dffd_reaches_a_reachable_target),
+        cmocka_unit_test(bad_input_is_refused),
+        cmocka_unit_test(the_lattice_pair_is_the_fit),
         cmocka_unit_test(sedan_onto_four_styles),
         cmocka_unit_test(leaf_onto_leaves),
     };
