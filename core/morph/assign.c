@@ -275,8 +275,10 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
     /* 1. the template's strong features (a turn of SHARP_DEG or more over +-1 % of the
      * perimeter: bumper corners, arch ends, a leaf's tip) by position, then at the
      * sharpest turn of the same sense within 2 % of the perimeter */
-    int *strong = calloc(F, sizeof *strong);
-    if (!strong) {
+    int *strong = calloc(F, sizeof *strong), *by_arc = calloc(F, sizeof *by_arc);
+    if (!strong || !by_arc) {
+        free(strong);
+        free(by_arc);
         st = MC_ERR_NOMEM;
         goto done;
     }
@@ -342,6 +344,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 for (size_t q = 0; q < k; q++) {
                     double off = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT);
                     idx[(a + 1 + q) % F] = at_arc(cum, n, P, s0 + off / PT * P);
+                    by_arc[(a + 1 + q) % F] = 1;
                 }
                 continue;
             }
@@ -406,6 +409,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 double ia = cum[idx[fa]], spanI = fmod(cum[idx[fb]] - ia + 2 * P, P);
                 if (spanT > 0)
                     idx[(a + 1 + q) % F] = at_arc(cum, n, P, ia + offT / spanT * spanI);
+                by_arc[(a + 1 + q) % F] = 1;
             }
         }
     free(strong);
@@ -415,9 +419,15 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
     for (int pass = 0; pass < 2 && F >= 2; pass++)
         for (size_t f = 0; f < F; f++) {
             double tt = tturn[prof->features[f].index < M ? prof->features[f].index : 0];
-            if (fabs(tt) >= SHARP_DEG)
+            if (fabs(tt) >= SHARP_DEG || by_arc[f])
                 continue;
-            double sf = cum[idx[f]], sa = cum[idx[(f + F - 1) % F]], sb = cum[idx[(f + 1) % F]];
+            /* the neighbours that sit at corners of their own (not placed by arc length) */
+            size_t fa = (f + F - 1) % F, fb = (f + 1) % F;
+            while (by_arc[fa] && fa != f)
+                fa = (fa + F - 1) % F;
+            while (by_arc[fb] && fb != f)
+                fb = (fb + 1) % F;
+            double sf = cum[idx[f]], sa = cum[idx[fa]], sb = cum[idx[fb]];
             double da = fmod(sf - sa + 2 * P, P), db = fmod(sb - sf + 2 * P, P);
             if (da <= 0)
                 da = P;
@@ -448,6 +458,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
             }
             idx[f] = bk;
         }
+    free(by_arc);
     for (size_t f = 0; f < F; f++) {
         const mc_feature *tf = &prof->features[f];
         /* the confidence: how well the turning-angle profiles over +-2 % of the

@@ -18,7 +18,7 @@
 #include "mc/templates.h"
 
 /* the level reached where the floor does not hold yet (hatchback, SUV, coupe) */
-static const double REACHED_CODE_PCT = 16, REACHED_GROWTH = 7;
+static const double REACHED_CODE_PCT = 16, REACHED_GROWTH = 5;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
@@ -255,10 +255,11 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
  * dark, two seeds). Asserted for every frame: the silhouette floor (IoU, mean and
  * largest boundary distance), no inverted element, panels flat across the width stay
  * flat, no mirror or rotation. The element-quality floor (worst aspect ratio at most
- * 1.5 times the template's) holds for the sedan; the code-placement floor (1.5 % of
- * the length) does not yet hold for every code: for those the level reached is
- * asserted so a regression shows, and the figures are printed (the issue stays open
- * on them). */
+ * 1.5 times the template's) holds for the sedan and the coupe, not yet for the
+ * hatchback and the SUV; the code-placement floor (1.5 % of the length) does not yet
+ * hold for every code. Where a floor does not hold, the level reached is asserted so a
+ * regression shows (codes: sedan 3.5 %, others 16 %; aspect growth 5x) and the figures
+ * are printed: the issue stays open on them. */
 static void sedan_onto_four_styles(void **state)
 {
     (void)state;
