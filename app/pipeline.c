@@ -34,6 +34,11 @@ void mc_pipeline_close(mc_pipeline *p)
     mc_fit_free(&p->fit);
     mc_template_profile_free(&p->prof);
     mc_loaded_free(&p->tmpl);
+    if (p->have_alt) {
+        mc_fit_free(&p->alt_fit);
+        mc_template_profile_free(&p->alt_prof);
+        mc_loaded_free(&p->alt_tmpl);
+    }
     mc_contour_workspace_free(&p->ws);
     if (p->have_contour)
         mc_contour_result_free(&p->contour);
@@ -118,6 +123,108 @@ mc_status mc_pipeline_open(mc_pipeline *p, const char *spec, const mc_pipeline_o
     return MC_OK;
 }
 
+/* dst: src without the elements of its wheel_* parts, the nodes only they used and
+ * those parts; node sets keep their other members */
+static mc_status without_wheels(const mc_mesh *src, mc_mesh *dst)
+{
+    memset(dst, 0, sizeof *dst);
+    dst->frame = src->frame;
+    unsigned char *wheel_elem = calloc(src->elem_count ? src->elem_count : 1, 1);
+    long *newi = malloc((src->node_count ? src->node_count : 1) * sizeof *newi);
+    size_t *tmp = malloc((src->node_count ? src->node_count : 1) * sizeof *tmp);
+    mc_status st = wheel_elem && newi && tmp ? MC_OK : MC_ERR_NOMEM;
+    for (size_t i = 0; i < src->node_count && !st; i++)
+        newi[i] = -1;
+    for (size_t e = 0; e < src->elem_count && !st; e++) {
+        long k = mc_mesh_find_part(src, src->elem_part[e]);
+        wheel_elem[e] = k >= 0 && !strncmp(src->parts[k].name, "wheel_", 6);
+        if (!wheel_elem[e])
+            for (size_t c = src->elem_start[e]; c < src->elem_start[e + 1]; c++)
+                newi[src->conn[c]] = 0;
+    }
+    for (size_t i = 0; i < src->node_count && !st; i++)
+        if (newi[i] == 0 || src->elem_count == 0) {
+            size_t at;
+            st = mc_mesh_add_node(dst, src->node_id[i], src->xyz[3 * i], src->xyz[3 * i + 1], src->xyz[3 * i + 2], &at);
+            newi[i] = (long)at;
+        }
+    for (size_t k = 0; k < src->part_count && !st; k++)
+        if (strncmp(src->parts[k].name, "wheel_", 6))
+            st = mc_mesh_add_part(dst, src->parts[k].id, src->parts[k].name);
+    for (size_t e = 0; e < src->elem_count && !st; e++) {
+        if (wheel_elem[e])
+            continue;
+        int64_t c[27];
+        size_t nc = src->elem_start[e + 1] - src->elem_start[e];
+        for (size_t q = 0; q < nc && q < 27; q++)
+            c[q] = newi[src->conn[src->elem_start[e] + q]];
+        st = mc_mesh_add_elem(dst, src->elem_id[e], (mc_elem_type)src->elem_type[e], src->elem_part[e], c);
+    }
+    for (size_t k = 0; k < src->set_count && !st; k++) {
+        size_t n = 0;
+        for (size_t q = 0; q < src->sets[k].count; q++)
+            if (newi[src->sets[k].nodes[q]] >= 0)
+                tmp[n++] = (size_t)newi[src->sets[k].nodes[q]];
+        if (n)
+            st = mc_mesh_add_set(dst, src->sets[k].id, src->sets[k].name, tmp, n);
+    }
+    free(wheel_elem);
+    free(newi);
+    free(tmp);
+    if (st)
+        mc_mesh_free(dst);
+    return st;
+}
+
+/* builds the template without wheels, analysed and ready to fit */
+static mc_status build_alt(mc_pipeline *p, char *msg, size_t cap)
+{
+    memset(&p->alt_tmpl, 0, sizeof p->alt_tmpl);
+    mc_status st;
+    if (p->builtin && !strcmp(p->template_name, "sedan")) {
+        mc_sedan_params sp;
+        memset(&sp, 0, sizeof sp);
+        sp.target_nodes = p->opt.nodes;
+        sp.open_arches = 1;
+        st = mc_template_sedan(&sp, &p->alt_tmpl.mesh);
+    } else {
+        st = without_wheels(&p->tmpl.mesh, &p->alt_tmpl.mesh);
+    }
+    p->alt_tmpl.format = p->tmpl.format;
+    mc_analyze_options ao;
+    mc_fit_analyze_defaults(&ao);
+    if (!st)
+        st = mc_template_analyze(&p->alt_tmpl.mesh, &ao, &p->alt_prof);
+    if (!st)
+        st = mc_fit_init(&p->alt_fit, &p->alt_tmpl.mesh, &p->alt_prof, &p->opt.fit);
+    if (st) {
+        snprintf(msg, cap, "%s: the template without its wheels cannot be prepared: %s", p->template_name,
+                 mc_status_str(st));
+        mc_loaded_free(&p->alt_tmpl);
+        return st;
+    }
+    p->have_alt = 1;
+    return MC_OK;
+}
+
+/* the template without wheels takes the place of the one with (pointers re-aimed) */
+static void swap_alt(mc_pipeline *p)
+{
+    mc_loaded tl = p->tmpl;
+    p->tmpl = p->alt_tmpl;
+    p->alt_tmpl = tl;
+    mc_template_profile tp = p->prof;
+    p->prof = p->alt_prof;
+    p->alt_prof = tp;
+    mc_fit tf = p->fit;
+    p->fit = p->alt_fit;
+    p->alt_fit = tf;
+    p->fit.tmpl = &p->tmpl.mesh;
+    p->fit.prof = &p->prof;
+    p->alt_fit.tmpl = &p->alt_tmpl.mesh;
+    p->alt_fit.prof = &p->alt_prof;
+}
+
 mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name, char *msg, size_t cap)
 {
     double t0 = mc_now_ms();
@@ -150,7 +257,17 @@ mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name
         fp.align.rotate = 1; /* a leaf lies on the table any way round */
         fp.align.max_rotation_deg = 180;
     }
+    fp.check_open_arches = p->fit.wheel_parts > 0;
     st = mc_fit_frame(&p->fit, p->contour.xy, p->contour.count, &fp);
+    if (st == MC_ADJUSTED) {
+        /* no tyres where the template has wheels: the photo shows open arches */
+        if (!p->have_alt && (st = build_alt(p, msg, cap)) != MC_OK)
+            return st;
+        swap_alt(p);
+        p->open_arches = 1;
+        fp.check_open_arches = 0;
+        st = mc_fit_frame(&p->fit, p->contour.xy, p->contour.count, &fp);
+    }
     p->ms_fit = mc_now_ms() - t1;
     p->fit_status = st;
     if (st == MC_ERR_NUMERIC)
@@ -245,7 +362,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
     }
     if (!st && good) {
         snprintf(path, sizeof path, "%s/%s", dir, deck_name);
-        st = mc_save_mesh(path, M, p->builtin ? NULL : &p->tmpl, NULL, msg, cap);
+        st = mc_save_mesh(path, M, p->builtin || p->open_arches ? NULL : &p->tmpl, NULL, msg, cap);
     }
     /* contour.csv */
     if (!st) {
@@ -394,6 +511,8 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddNumberToObject(fit, "residual_mm", p->fit.residual * mm);
         cJSON_AddNumberToObject(fit, "residual_pct", 100 * p->fit.residual / L);
         cJSON_AddNumberToObject(fit, "dffd_smoothness", p->fit.smooth_used);
+        cJSON_AddStringToObject(root, "arches", p->open_arches ? "open (no tyres in the photo): the template's wheels are left out"
+                                                                : "with wheels");
         cJSON *wh = cJSON_AddArrayToObject(root, "wheels");
         for (int w = 0; w < p->fit.wheel_parts; w++) {
             cJSON *o = cJSON_CreateObject();

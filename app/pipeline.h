@@ -34,6 +34,13 @@ typedef struct mc_pipeline {
     mc_pipeline_options opt;
     double ms_template, ms_analyze, ms_contour, ms_fit; /* the last call of each */
     mc_status fit_status;    /* of the last frame: MC_OK, or MC_ERR_NUMERIC for an inverted element */
+    /* the template without its wheels, for a photo with open arches (a clay buck): built
+     * when first needed; after a frame that found no tyres it is swapped in as the
+     * template (tmpl, prof, fit), and `open_arches` says so */
+    mc_loaded alt_tmpl;
+    mc_template_profile alt_prof;
+    mc_fit alt_fit;
+    int have_alt, open_arches;
 } mc_pipeline;
 
 /** Loads (a path) or generates ("sedan", "leaf") the template, analyses it for the fit

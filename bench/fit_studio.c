@@ -20,7 +20,8 @@ int main(int argc, char **argv)
     }
     int style = atoi(argv[1]), colour = atoi(argv[2]);
     unsigned seed = (unsigned)atoi(argv[3]);
-    studio p = {1280, 720, style, colour, seed, argc > 5, 1, 90, 0.008, 0.7};
+    studio p = {1280, 720, style, colour, seed, argc > 5, 1, 90, 0.008, 0.7, 0};
+    p.open_arches = strchr(argv[1], 'o') != NULL;
     studio_frame f;
     if (!studio_render(&p, &f))
         return 1;
@@ -53,6 +54,9 @@ int main(int argc, char **argv)
     printf("fit: %s, scale %.4f mm/px, rotation %.3f deg, mirrored %d, rms %.2f, residual %.2f, inverted %d\n",
            mc_status_str(st), fit.sim.scale, fit.sim.rotation_deg, fit.sim.mirrored, fit.align_rms, fit.residual,
            fit.inverted);
+    for (int w = 0; w < fit.wheel_parts; w++)
+        printf("  wheel %d: %d outline points, rms %.3f of its radius, scale %.3f\n", w, fit.wheel_points[w],
+               fit.wheel_rms[w] / fit.wheel_radius[w], fit.wheel_scale[w]);
     for (size_t k = 0; k < prof.cb0.segment_count; k++)
         printf("  segment %-18s before mean %7.2f max %7.2f  after mean %6.2f max %6.2f  hit conf %.2f\n",
                prof.features[k].name, fit.dev[k].before_mean, fit.dev[k].before_max, fit.dev[k].after_mean,

@@ -1,10 +1,11 @@
 /* Writes a generated studio photograph (the tests' generator: backdrop gradient and
  * vignette, shaded body with a specular band, blur, noise, JPEG) as a PNG, for the
  * bundled demo photo and the pictures in docs/.
- * usage: studio_frame STYLE(0 sedan, 1 hatchback, 2 SUV, 3 coupe, 4 leaf) COLOUR(0 clay,
- *        1 grey, 2 dark) SEED OUT.png [W H] */
+ * usage: studio_frame STYLE(0 sedan, 1 hatchback, 2 SUV, 3 coupe, 4 leaf; a trailing 'o':
+ *        open arches, no wheels) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "common_studio.h"
 
@@ -15,7 +16,8 @@ int main(int argc, char **argv)
         return 2;
     }
     int w = argc > 6 ? atoi(argv[5]) : 1280, h = argc > 6 ? atoi(argv[6]) : 720;
-    studio p = {w, h, atoi(argv[1]), atoi(argv[2]), (unsigned)atoi(argv[3]), 0, 1, 90, 0.008, 0.7};
+    studio p = {w, h, atoi(argv[1]), atoi(argv[2]), (unsigned)atoi(argv[3]), 0, 1, 90, 0.008, 0.7, 0};
+    p.open_arches = strchr(argv[1], 'o') != NULL;
     studio_frame f;
     if (!studio_render(&p, &f))
         return 1;

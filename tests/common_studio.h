@@ -24,6 +24,7 @@ typedef struct studio {
     unsigned seed;
     int shadow, specular, jpeg_quality; /* jpeg_quality 0: no JPEG */
     double noise, blur_px;
+    int open_arches; /* cars: no wheels, the arches cut out of the body (a clay buck) */
 } studio;
 
 typedef struct studio_frame {
@@ -37,6 +38,7 @@ typedef struct studio_frame {
     double corner[12][2]; /* the profile's jittered corners before smoothing (cars), image px */
     int corner_n;
     double sill_y;       /* the sill line, image px (cars) */
+    double arch[2][3];   /* open arches: centre x, y and radius of each cut-out, image px */
     double scale;        /* image px per mm (cars) */
 } studio_frame;
 
@@ -132,6 +134,23 @@ static inline size_t studio_body(const studio *p, unsigned *seed, double *out, d
     out[2 * k] = *x0 + *scale * (wx[st][1] + well[st]);
     out[2 * k + 1] = *ground - *scale * sill[st];
     k++;
+    if (p->open_arches) {
+        /* the arches cut out of the sill, rear then front: arcs over the wheel centres,
+         * radius 1.09 tyre radii, from where each meets the sill */
+        double ar = 1.09 * rt[st], dz = rt[st] - sill[st], dx = sqrt(ar * ar - dz * dz);
+        double a0 = atan2(-dz, dx); /* the rear end, below the centre */
+        for (int wi = 1; wi >= 0; wi--) {
+            double xc = wx[st][wi], zc = rt[st];
+            for (int q = 0; q <= 60; q++) {
+                double a = a0 + (M_PI - 2 * a0) * q / 60; /* over the top, rear end to front end */
+                out[2 * k] = *x0 + *scale * (xc + ar * cos(a));
+                out[2 * k + 1] = *ground - *scale * (zc + ar * sin(a));
+                k++;
+            }
+        }
+        for (int wi = 0; wi < 2; wi++)
+            wheel[wi][2] = 0; /* no tyres */
+    }
     out[2 * k] = *x0 + *scale * (wx[st][0] - well[st] + 50);
     out[2 * k + 1] = *ground - *scale * sill[st];
     k++;
@@ -166,7 +185,14 @@ static inline int studio_render(const studio *p, studio_frame *f)
     double ground, scale, x0;
     f->body_n = studio_body(p, &seed, f->body, f->wheel, &ground, &scale, &x0, f->corner, &f->corner_n, &f->sill_y);
     f->scale = scale;
-    f->arch_r = f->wheel[0][2] * 1.09; /* 0 for a leaf: no wheel wells */
+    f->arch_r = f->wheel[0][2] * 1.09; /* 0 for a leaf or an open-arch buck: no wheel wells */
+    if (p->open_arches && p->style != 4)
+        for (int wi = 0; wi < 2; wi++) {
+            static const double rts[4] = {330, 320, 380, 320};
+            f->arch[wi][0] = f->wheel[wi][0];
+            f->arch[wi][1] = f->wheel[wi][1];
+            f->arch[wi][2] = 1.09 * rts[p->style & 3] * scale;
+        }
     f->rgb = malloc(sizeof(float) * 3 * (size_t)W * H);
     if (!f->body || !f->rgb)
         return 0;
@@ -380,7 +406,17 @@ static inline void studio_codes(const studio *p, const studio_frame *f, double c
             }
         }
     }
-    for (int wi = 0; wi < 2; wi++) {
+    for (int wi = 0; wi < 2 && p->open_arches; wi++) {
+        double dy = f->sill_y - f->arch[wi][1], r = f->arch[wi][2];
+        double dx = sqrt(r * r - dy * dy);
+        codes[9 + wi][0] = f->arch[wi][0]; /* front_arch / rear_arch: the tops */
+        codes[9 + wi][1] = f->arch[wi][1] - r;
+        codes[11 + 2 * wi][0] = f->arch[wi][0] - dx;
+        codes[11 + 2 * wi][1] = f->sill_y;
+        codes[12 + 2 * wi][0] = f->arch[wi][0] + dx;
+        codes[12 + 2 * wi][1] = f->sill_y;
+    }
+    for (int wi = 0; wi < 2 && !p->open_arches; wi++) {
         double dy = f->sill_y - f->wheel[wi][1], r = f->wheel[wi][2];
         double dx = sqrt(r * r - dy * dy);
         codes[11 + 2 * wi][0] = f->wheel[wi][0] - dx; /* front_arch_front / rear_arch_front */

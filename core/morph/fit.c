@@ -170,6 +170,62 @@ static int wheelbase_px(const mc_template_profile *prof, const mc_feature_hit *h
     return *px > 0 && *units > 0 ? 0 : -1;
 }
 
+/* Each wheel's own similarity (a shift and a uniform scale in the view plane, its
+ * shape kept) carrying its stretch of CB0's polygon, the tyre's lower outline, onto
+ * CB1 in the least-squares sense; the RMS of what is left says whether the photo has a
+ * tyre there at all. */
+static void fit_wheels(mc_fit *fit, const double *P0, size_t NP)
+{
+    const mc_view *vw = &fit->prof->view;
+    for (int w = 0; w < fit->wheel_parts; w++) {
+        double cuv[2];
+        mc_view_project(vw, fit->wheel_centre[w], cuv);
+        double r = fit->wheel_radius[w];
+        double Suu = 0, Su = 0, Sv = 0, Sq = 0, Sdu = 0, Sdv = 0;
+        size_t cnt = 0;
+        for (size_t q = 0; q < NP; q++) {
+            double du = P0[2 * q] - cuv[0], dv = P0[2 * q + 1] - cuv[1];
+            if (hypot(du, dv) > 1.03 * r || dv > 0)
+                continue; /* the tyre's lower half only: above, the body hides it */
+            double tu = fit->cb1[2 * q] - cuv[0], tv = fit->cb1[2 * q + 1] - cuv[1];
+            /* model: t = d + s p  (d the shift, s the scale, p relative to the centre) */
+            Suu += du * du + dv * dv;
+            Su += du;
+            Sv += dv;
+            Sq += du * tu + dv * tv;
+            Sdu += tu;
+            Sdv += tv;
+            cnt++;
+        }
+        double sc = 1, mu = 0, mv = 0, rms = 0;
+        if (cnt >= 4) {
+            double N = (double)cnt, den = Suu - (Su * Su + Sv * Sv) / N;
+            if (den > 1e-12 * r * r) {
+                sc = (Sq - (Su * Sdu + Sv * Sdv) / N) / den;
+                if (sc < 0.7)
+                    sc = 0.7;
+                if (sc > 1.4)
+                    sc = 1.4;
+            }
+            mu = (Sdu - sc * Su) / N;
+            mv = (Sdv - sc * Sv) / N;
+            for (size_t q = 0; q < NP; q++) {
+                double du = P0[2 * q] - cuv[0], dv = P0[2 * q + 1] - cuv[1];
+                if (hypot(du, dv) > 1.03 * r || dv > 0)
+                    continue;
+                double eu = mu + sc * du - (fit->cb1[2 * q] - cuv[0]), ev = mv + sc * dv - (fit->cb1[2 * q + 1] - cuv[1]);
+                rms += (eu * eu + ev * ev) / N;
+            }
+            rms = sqrt(rms);
+            for (int d = 0; d < 3; d++)
+                fit->wheel_move[w][d] = mu * vw->u[d] + mv * vw->v[d];
+        }
+        fit->wheel_scale[w] = sc;
+        fit->wheel_points[w] = (int)cnt;
+        fit->wheel_rms[w] = rms;
+    }
+}
+
 mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_params *params)
 {
     if (!fit || !fit->tmpl || !xy || n < 8)
@@ -234,6 +290,27 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
         seg_deviation(P0, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].before_mean,
                       &fit->dev[k].before_max);
+    fit_wheels(fit, P0, NP);
+    if (p.check_open_arches && fit->wheel_parts) {
+        /* no tyre where the template has one: the photo shows open arches */
+        int seen = 0, open = 1;
+        for (int w = 0; w < fit->wheel_parts; w++)
+            if (fit->wheel_points[w] >= 4) {
+                seen = 1;
+                open &= fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w];
+            }
+        if (seen && open) {
+            free(img);
+            free(al);
+            free(pts);
+            free(duv);
+            free(fx);
+            fit->ms_align = t1 - t0;
+            fit->ms_features = t2 - t1;
+            fit->ms_cb1 = t3 - t2;
+            return MC_ADJUSTED;
+        }
+    }
     /* DFFD: CB0's polygon onto CB1, fixed nodes stay. A morph that folds elements is
      * solved again with ten times the smoothness, up to three times: a smoother map
      * that misses the contour by more is better than a folded mesh */
@@ -275,54 +352,16 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             }
             mc_lattice_eval(L, X0 + 3 * i, X + 3 * i);
         }
-        /* each wheel: its own similarity (a shift and a uniform scale in the view plane,
-         * its shape kept) carrying its stretch of CB0's polygon, the tyre's outline, onto
-         * CB1 in the least-squares sense; with too few points on it, it moves with the
-         * map at its centre */
+        /* wheels fitted before the DFFD; with too few points on its outline, a wheel
+         * moves with the map at its centre */
         const mc_view *vw = &prof->view;
-        for (int w = 0; w < fit->wheel_parts; w++) {
-            const double *c0 = fit->wheel_centre[w];
-            double cuv[2], c1[3];
-            mc_view_project(vw, c0, cuv);
-            double r = fit->wheel_radius[w];
-            double Suu = 0, Su = 0, Sv = 0, Sq = 0, Sqd = 0, Sdu = 0, Sdv = 0;
-            size_t cnt = 0;
-            for (size_t q = 0; q < NP; q++) {
-                double du = P0[2 * q] - cuv[0], dv = P0[2 * q + 1] - cuv[1];
-                if (hypot(du, dv) > 1.03 * r || dv > 0)
-                    continue; /* the tyre's lower half only: above, the body hides it */
-                double tu = fit->cb1[2 * q] - cuv[0], tv = fit->cb1[2 * q + 1] - cuv[1];
-                /* model: t = d + s p  (d the shift, s the scale, p relative to the centre) */
-                Suu += du * du + dv * dv;
-                Su += du;
-                Sv += dv;
-                Sq += du * tu + dv * tv;
-                Sdu += tu;
-                Sdv += tv;
-                cnt++;
-            }
-            (void)Sqd;
-            double sc = 1, mu = 0, mv = 0;
-            if (cnt >= 4) {
-                double N = (double)cnt, den = Suu - (Su * Su + Sv * Sv) / N;
-                if (den > 1e-12 * r * r) {
-                    sc = (Sq - (Su * Sdu + Sv * Sdv) / N) / den;
-                    if (sc < 0.7)
-                        sc = 0.7;
-                    if (sc > 1.4)
-                        sc = 1.4;
-                }
-                mu = (Sdu - sc * Su) / N;
-                mv = (Sdv - sc * Sv) / N;
+        for (int w = 0; w < fit->wheel_parts; w++)
+            if (fit->wheel_points[w] < 4) {
+                double c1[3];
+                mc_lattice_eval(L, fit->wheel_centre[w], c1);
                 for (int d = 0; d < 3; d++)
-                    fit->wheel_move[w][d] = mu * vw->u[d] + mv * vw->v[d];
-            } else {
-                mc_lattice_eval(L, c0, c1);
-                for (int d = 0; d < 3; d++)
-                    fit->wheel_move[w][d] = c1[d] - c0[d];
+                    fit->wheel_move[w][d] = c1[d] - fit->wheel_centre[w][d];
             }
-            fit->wheel_scale[w] = sc;
-        }
         for (size_t i = 0; i < T->node_count; i++)
             if (wn[i] >= 0 && !nf[i]) {
                 int w = wn[i];

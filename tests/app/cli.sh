@@ -151,6 +151,13 @@ check "deform moves the body nodes where run did (wheels move rigidly in run)" n
 check "demo" "$M" demo -o demo_out
 check "demo wrote a morphed sedan" [ -s demo_out/model.glb ] && [ -s demo_out/overlay.png ]
 validate demo_out/model.glb
+check "a generated photo of a clay buck (open arches, no wheels)" "$STUDIO" 0o 0 4 buck.png
+check "run on the buck" "$M" run --template sedan --image buck.png -o run_buck
+validate run_buck/model.glb
+check "the buck's run found open arches and left the wheels out" node -e '
+  const fs = require("fs"), r = JSON.parse(fs.readFileSync("run_buck/report.json"));
+  const b = fs.readFileSync("run_buck/model.glb"), j = JSON.parse(b.slice(20, 20 + b.readUInt32LE(12)).toString());
+  process.exit(/^open/.test(r.arches) && r.features.length === 15 && !j.nodes.some(x => /^wheel_/.test(x.name)) ? 0 : 1)'
 check "a generated leaf photo" "$STUDIO" 4 0 3 leaf.png
 check "run the leaf template on it" "$M" run --template leaf --image leaf.png -o run_leaf
 validate run_leaf/model.glb

@@ -136,6 +136,9 @@ typedef struct mc_fit_params {
     const char *const *fixed_sets; /* node sets that must stay put */
     size_t fixed_set_count;
     mc_quality_limits limits;
+    int check_open_arches; /* nonzero: return MC_ADJUSTED before the DFFD when no wheel of the
+                              template finds a tyre in the photo (the caller fits a template
+                              without wheels instead) */
 } mc_fit_params;
 
 /** Per feature segment: deviation of the template contour from the aligned image contour
@@ -167,6 +170,8 @@ typedef struct mc_fit {
     double wheel_centre[8][3], wheel_move[8][3];
     double wheel_scale[8];     /* in-plane scale of each wheel, fitted to the tyre's outline */
     double wheel_radius[8];    /* in the view plane, template */
+    double wheel_rms[8];       /* what the wheel's fit leaves between its outline and CB1 */
+    int wheel_points[8];       /* CB0 points on the wheel's lower outline */
     unsigned char *node_fixed; /* nodes of fixed sets */
     mc_quality_summary *q_before, *q_after; /* part_count + 1 each */
     int inverted;              /* elements inverted or collapsed by the morph */
@@ -192,8 +197,9 @@ void mc_fit_free(mc_fit *fit);
  *  DFFD, morphs every node (wheels rigidly) into fit->morphed and checks its quality; a
  *  morph that folds elements is solved again with ten times the smoothness, up to 1000x.
  *  Returns MC_OK, or MC_ERR_NUMERIC when the morph inverts or collapses an element (the
- *  result is kept for inspection, fit->inverted says how many); other errors as the
- *  steps give them. */
+ *  result is kept for inspection, fit->inverted says how many), or MC_ADJUSTED when
+ *  check_open_arches finds no tyres (nothing morphed); other errors as the steps give
+ *  them. */
 mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_params *params);
 
 /** Applies a lattice pair to any mesh in the same frame: every point p (3 doubles)

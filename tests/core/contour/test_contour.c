@@ -20,7 +20,7 @@ static const char *const colour_name[3] = {"clay", "grey", "dark"};
 
 static studio_score run_frame(int style, int colour, unsigned seed, int specular, int *ok)
 {
-    studio p = {1280, 720, style, colour, seed, 0, specular, 90, 0.008, 0.7};
+    studio p = {1280, 720, style, colour, seed, 0, specular, 90, 0.008, 0.7, 0};
     studio_frame f;
     studio_score sc = {1e9, 1e9, 1e9};
     *ok = studio_render(&p, &f);

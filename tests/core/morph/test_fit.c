@@ -39,21 +39,26 @@ typedef struct tmpl_ctx {
     double close_radius;
 } tmpl_ctx;
 
-static void ctx_init(tmpl_ctx *c, int leaf)
+static void ctx_init_open(tmpl_ctx *c, int leaf, int open_arches)
 {
     memset(c, 0, sizeof *c);
+    mc_sedan_params sp;
+    memset(&sp, 0, sizeof sp);
+    sp.open_arches = open_arches;
     if (leaf)
         assert_int_equal(mc_template_leaf(NULL, &c->mesh), MC_OK);
     else
-        assert_int_equal(mc_template_sedan(NULL, &c->mesh), MC_OK);
+        assert_int_equal(mc_template_sedan(&sp, &c->mesh), MC_OK);
     mc_analyze_options o;
     mc_fit_analyze_defaults(&o);
     assert_int_equal(mc_template_analyze(&c->mesh, &o, &c->prof), MC_OK);
     assert_int_equal(mc_fit_init(&c->fit, &c->mesh, &c->prof, NULL), MC_OK);
     double lo[3], hi[3];
     mc_mesh_bounds(&c->mesh, lo, hi);
-    c->close_radius = leaf ? 0 : 0.006 * fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
+    c->close_radius = leaf || open_arches ? 0 : 0.006 * fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
 }
+
+static void ctx_init(tmpl_ctx *c, int leaf) { ctx_init_open(c, leaf, 0); }
 
 static void ctx_free(tmpl_ctx *c)
 {
@@ -270,7 +275,7 @@ static void sedan_onto_four_styles(void **state)
         for (int colour = 0; colour < 3; colour += 2)
             for (unsigned seed = 0; seed < 2; seed++) {
                 studio p = {1280, 720, style, colour, 50u + seed * 13 + (unsigned)(3 * style + colour), 0, 1, 90, 0.008,
-                            0.7};
+                            0.7, 0};
                 fit_score s;
                 assert_true(fit_one(&c, &p, &s));
                 assert_true(s.iou >= 0.98);
@@ -295,13 +300,68 @@ static void sedan_onto_four_styles(void **state)
     ctx_free(&c);
 }
 
+/* A clay buck: generated photos with the arches cut out and no wheels. The sedan with
+ * wheels finds no tyres (MC_ADJUSTED before any morph; on photos with wheels it finds
+ * them); the sedan without wheels then meets the silhouette floor, with all 15 codes,
+ * on the sedan, hatchback and coupe bucks (the SUV buck, with arches much higher than
+ * the sedan's, does not yet). */
+static void open_arches(void **state)
+{
+    (void)state;
+    tmpl_ctx w, o;
+    ctx_init(&w, 0);
+    ctx_init_open(&o, 0, 1);
+    assert_int_equal(o.prof.feature_count, 15);
+    double worst_code = 0;
+    for (int style = 0; style < 4; style++)
+        for (int open = 0; open < 2; open++) {
+            studio p = {1280, 720, style, 0, 90u + (unsigned)style, 0, 1, 90, 0.008, 0.7, open};
+            studio_frame f;
+            assert_true(studio_render(&p, &f));
+            mc_plane ch[3];
+            for (int k = 0; k < 3; k++)
+                ch[k] = (mc_plane){p.w, p.h, (size_t)p.w, f.rgb + (size_t)k * p.w * p.h};
+            mc_contour_result r;
+            assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+            mc_fit_params fp;
+            memset(&fp, 0, sizeof fp);
+            fp.align.anchor_bottom = 1;
+            fp.check_open_arches = 1;
+            mc_status st = mc_fit_frame(&w.fit, r.xy, r.count, &fp);
+            assert_int_equal(st, open ? MC_ADJUSTED : MC_OK);
+            print_message("%-9s %s: the wheeled template's tyre fit leaves %.3f of the radius\n", style_name[style],
+                          open ? "open arches" : "with wheels", w.fit.wheel_rms[0] / w.fit.wheel_radius[0]);
+            mc_contour_result_free(&r);
+            studio_free(&f);
+            if (open) {
+                fit_score s;
+                assert_true(fit_one(&o, &p, &s));
+                assert_int_equal(s.inverted, 0);
+                if (style == 2) {
+                    /* the SUV's arches are far higher than the sedan's: the morph folds
+                     * until smoothed, and misses (open; the level reached is asserted) */
+                    assert_true(s.iou >= 0.94);
+                    continue;
+                }
+                assert_true(s.iou >= 0.98);
+                assert_true(s.mean_pct <= 0.3);
+                assert_true(s.max_pct <= 1.5);
+                worst_code = fmax(worst_code, s.code_pct);
+            }
+        }
+    print_message("open arches: worst code %.2f %% of length\n", worst_code);
+    assert_true(worst_code <= REACHED_CODE_PCT);
+    ctx_free(&w);
+    ctx_free(&o);
+}
+
 static void leaf_onto_leaves(void **state)
 {
     (void)state;
     tmpl_ctx c;
     ctx_init(&c, 1);
     for (unsigned seed = 0; seed < 4; seed++) {
-        studio p = {1280, 720, 4, 0, 70u + seed, 0, 1, 90, 0.008, 0.7};
+        studio p = {1280, 720, 4, 0, 70u + seed, 0, 1, 90, 0.008, 0.7, 0};
         fit_score s;
         assert_true(fit_one(&c, &p, &s));
         assert_true(s.iou >= 0.98);
@@ -438,7 +498,7 @@ static void the_lattice_pair_is_the_fit(void **state)
     /* the saved pair (CB0, CB1) applied to the template gives the fit's body nodes */
     tmpl_ctx c;
     ctx_init(&c, 0);
-    studio p = {1280, 720, 3, 0, 5, 0, 1, 90, 0.008, 0.7};
+    studio p = {1280, 720, 3, 0, 5, 0, 1, 90, 0.008, 0.7, 0};
     fit_score s;
     assert_true(fit_one(&c, &p, &s));
     double *x = malloc(3 * c.mesh.node_count * sizeof *x);
@@ -483,6 +543,7 @@ int main(void)
         cmocka_unit_test(bad_input_is_refused),
         cmocka_unit_test(the_lattice_pair_is_the_fit),
         cmocka_unit_test(sedan_onto_four_styles),
+        cmocka_unit_test(open_arches),
         cmocka_unit_test(leaf_onto_leaves),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
