@@ -20,6 +20,24 @@ double mc__now_ms(void)
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+size_t mc__arc_segment(const double *cum, size_t n, double s, double *sw)
+{
+    double P = cum[n];
+    s = fmod(s, P);
+    if (s < 0)
+        s += P;
+    size_t lo = 0, hi = n;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (cum[mid] <= s)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    *sw = s;
+    return lo;
+}
+
 void mc_similarity_apply(const mc_similarity *s, const double xy[2], double uv[2])
 {
     double x = xy[0], y = xy[1];

@@ -25,20 +25,13 @@ static const double PHI_W = 0.01;   /* weight of the template's proportions in t
  * points half a window back and ahead along the closed polygon */
 static void turning(const double *uv, size_t n, const double *cum, double P, double half, double *turn)
 {
+    (void)P;
     for (size_t i = 0; i < n; i++) {
         /* points at arc distance `half` before and after i, by bisection on cum */
         double pt[2][2];
         for (int side = 0; side < 2; side++) {
-            double s = cum[i] + (side ? half : -half);
-            s = fmod(s + 2 * P, P);
-            size_t lo = 0, hi = n; /* cum[lo] <= s < cum[hi] */
-            while (hi - lo > 1) {
-                size_t mid = (lo + hi) / 2;
-                if (cum[mid] <= s)
-                    lo = mid;
-                else
-                    hi = mid;
-            }
+            double s;
+            size_t lo = mc__arc_segment(cum, n, cum[i] + (side ? half : -half), &s);
             size_t j = (lo + 1) % n;
             double seg = cum[lo + 1] - cum[lo], t = seg > 0 ? (s - cum[lo]) / seg : 0;
             pt[side][0] = uv[2 * lo] + t * (uv[2 * j] - uv[2 * lo]);
@@ -53,17 +46,8 @@ static void turning(const double *uv, size_t n, const double *cum, double P, dou
 /* value of a per-point signal at arc position s (wrapped), linearly between points */
 static double sample(const double *sig, const double *cum, size_t n, double P, double s)
 {
-    s = fmod(s, P);
-    if (s < 0)
-        s += P;
-    size_t lo = 0, hi = n;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (cum[mid] <= s)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    (void)P;
+    size_t lo = mc__arc_segment(cum, n, s, &s);
     double seg = cum[lo + 1] - cum[lo], t = seg > 0 ? (s - cum[lo]) / seg : 0;
     return sig[lo] + t * (sig[(lo + 1) % n] - sig[lo]);
 }
@@ -74,17 +58,8 @@ static void tangent(const double *uv, const double *cum, size_t n, double P, dou
 /* index of the contour point nearest arc position s */
 static size_t at_arc(const double *cum, size_t n, double P, double s)
 {
-    s = fmod(s, P);
-    if (s < 0)
-        s += P;
-    size_t lo = 0, hi = n;
-    while (hi - lo > 1) {
-        size_t mid = (lo + hi) / 2;
-        if (cum[mid] <= s)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    (void)P;
+    size_t lo = mc__arc_segment(cum, n, s, &s);
     return (lo + 1 < n && cum[lo + 1] - s < s - cum[lo]) ? lo + 1 : lo;
 }
 

@@ -18,6 +18,17 @@ static void add_stencil(double *A, int N, const int *idx, const double *co, int 
             A[(size_t)idx[a] * N + idx[b]] += w * co[a] * co[b];
 }
 
+/* the in-plane basis weights of a point (clamped into the box, as the evaluation does) */
+static void plane_weights(const mc_lattice *L, const double *p, double *ws, double *wt)
+{
+    double str[3];
+    mc_lattice_local(L, p, str);
+    for (int a = 0; a < 2; a++)
+        str[a] = str[a] < 0 ? 0 : str[a] > 1 ? 1 : str[a];
+    mc_lattice_basis(L->basis, L->l, str[0], ws);
+    mc_lattice_basis(L->basis, L->m, str[1], wt);
+}
+
 mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_duv, const unsigned char *fixed,
                         size_t count, const mc_dffd_params *params, double *residual)
 {
@@ -36,12 +47,7 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
     }
     /* data term: sum_p w_p |sum_ij N_i(s) N_j(t) d_ij - r_p|^2, the same matrix for u and v */
     for (size_t p = 0; p < count; p++) {
-        double str[3];
-        mc_lattice_local(L, pts + 3 * p, str);
-        for (int a = 0; a < 2; a++)
-            str[a] = str[a] < 0 ? 0 : str[a] > 1 ? 1 : str[a];
-        mc_lattice_basis(L->basis, l, str[0], ws);
-        mc_lattice_basis(L->basis, m, str[1], wt);
+        plane_weights(L, pts + 3 * p, ws, wt);
         double w = fixed && fixed[p] ? wfix : 1;
         int idx[4096]; /* l, m <= 64 */
         double co[4096];
@@ -112,12 +118,7 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
         for (size_t p = 0; p < count; p++) {
             if (fixed && fixed[p])
                 continue;
-            double str[3];
-            mc_lattice_local(L, pts + 3 * p, str);
-            for (int a = 0; a < 2; a++)
-                str[a] = str[a] < 0 ? 0 : str[a] > 1 ? 1 : str[a];
-            mc_lattice_basis(L->basis, l, str[0], ws);
-            mc_lattice_basis(L->basis, m, str[1], wt);
+            plane_weights(L, pts + 3 * p, ws, wt);
             double du = 0, dv = 0;
             for (int j = 0; j < m; j++)
                 for (int i = 0; i < l; i++) {

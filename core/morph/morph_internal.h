@@ -22,4 +22,9 @@ double mc__polyline_distance(const double *poly, size_t n, const double p[2], si
 
 double mc__now_ms(void);
 
+/* The segment of a closed polygon's cumulative arc lengths cum (n + 1 values, cum[0] =
+ * 0, cum[n] = P) that holds arc position s, wrapped into [0, P): lo with cum[lo] <= s
+ * < cum[lo + 1]; the wrapped s goes to *sw. */
+size_t mc__arc_segment(const double *cum, size_t n, double s, double *sw);
+
 #endif

@@ -89,7 +89,6 @@ mc_status mc_spline_closed_eval(const double *pts, size_t n_in, const double *s,
         h[i] = hypot(p[2 * j] - p[2 * i], p[2 * j + 1] - p[2 * i + 1]);
         cum[i + 1] = cum[i] + h[i];
     }
-    double P = cum[n];
     /* second derivatives: h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} =
      * 6 ((y_{i+1} - y_i) / h_i - (y_i - y_{i-1}) / h_{i-1}) */
     for (int d = 0; d < 2 && !st; d++) {
@@ -104,17 +103,8 @@ mc_status mc_spline_closed_eval(const double *pts, size_t n_in, const double *s,
             st = MC_ERR_NUMERIC;
     }
     for (size_t k = 0; k < count && !st; k++) {
-        double x = fmod(s[k], P);
-        if (x < 0)
-            x += P;
-        size_t lo = 0, hi = n;
-        while (hi - lo > 1) {
-            size_t mid = (lo + hi) / 2;
-            if (cum[mid] <= x)
-                lo = mid;
-            else
-                hi = mid;
-        }
+        double x;
+        size_t lo = mc__arc_segment(cum, n, s[k], &x);
         size_t j = (lo + 1) % n;
         double hh = h[lo], A = (cum[lo + 1] - x) / hh, B = 1 - A;
         for (int d = 0; d < 2; d++) {
