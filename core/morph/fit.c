@@ -223,6 +223,7 @@ static void fit_wheels(mc_fit *fit, const double *P0, size_t NP)
         fit->wheel_scale[w] = sc;
         fit->wheel_points[w] = (int)cnt;
         fit->wheel_rms[w] = rms;
+        fit->wheel_rise[w] = mv;
     }
 }
 
@@ -297,7 +298,9 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         for (int w = 0; w < fit->wheel_parts; w++)
             if (fit->wheel_points[w] >= 4) {
                 seen = 1;
-                open &= fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w];
+                /* the outline does not fit, and fits best lifted into the body: the photo's
+                 * contour runs up an arch where the template has a tyre on the ground */
+                open &= fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w] && fit->wheel_rise[w] > 0.3 * fit->wheel_radius[w];
             }
         if (seen && open) {
             free(img);

@@ -172,6 +172,7 @@ typedef struct mc_fit {
     double wheel_radius[8];    /* in the view plane, template */
     double wheel_rms[8];       /* what the wheel's fit leaves between its outline and CB1 */
     int wheel_points[8];       /* CB0 points on the wheel's lower outline */
+    double wheel_rise[8];      /* the fit's shift of the wheel along v (up) */
     unsigned char *node_fixed; /* nodes of fixed sets */
     mc_quality_summary *q_before, *q_after; /* part_count + 1 each */
     int inverted;              /* elements inverted or collapsed by the morph */
