@@ -85,15 +85,18 @@ mc_status mc_pipeline_open(mc_pipeline *p, const char *spec, const mc_pipeline_o
     mc_fit_analyze_defaults(&ao);
     st = mc_template_analyze(&p->tmpl.mesh, &ao, &p->prof);
     if (st) {
-        snprintf(msg, cap, "%s: the template cannot be analysed: %s (no area seen from the side, or non-finite "
-                           "coordinates)", spec, mc_status_str(st));
+        snprintf(msg, cap,
+                 "%s: the template cannot be analysed: %s (no area seen from the side, or non-finite "
+                 "coordinates)",
+                 spec, mc_status_str(st));
         mc_pipeline_close(p);
         return st;
     }
     if (p->prof.feature_count < 2) {
-        snprintf(msg, cap, "%s: the template has %zu feature point%s; the fit needs at least 2 (node sets named as "
-                           "codes, or corners to detect)", spec, p->prof.feature_count,
-                 p->prof.feature_count == 1 ? "" : "s");
+        snprintf(msg, cap,
+                 "%s: the template has %zu feature point%s; the fit needs at least 2 (node sets named as "
+                 "codes, or corners to detect)",
+                 spec, p->prof.feature_count, p->prof.feature_count == 1 ? "" : "s");
         mc_pipeline_close(p);
         return MC_ERR_UNSUPPORTED;
     }
@@ -271,8 +274,10 @@ mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name
     p->ms_fit = mc_now_ms() - t1;
     p->fit_status = st;
     if (st == MC_ERR_NUMERIC)
-        snprintf(msg, cap, "%s: the morph inverts or collapses %d element%s; the result is not exported as a good one "
-                           "(see report.json)", name, p->fit.inverted, p->fit.inverted == 1 ? "" : "s");
+        snprintf(msg, cap,
+                 "%s: the morph inverts or collapses %d element%s; the result is not exported as a good one "
+                 "(see report.json)",
+                 name, p->fit.inverted, p->fit.inverted == 1 ? "" : "s");
     else if (st == MC_ERR_UNSUPPORTED)
         snprintf(msg, cap, "%s: --scale wheelbase needs the template's arch codes", p->template_name);
     else if (st)
@@ -294,7 +299,10 @@ static mc_status write_json(cJSON *root, const char *path, char *msg, size_t cap
     return st;
 }
 
-static cJSON *vec(const double *v, int n) { return cJSON_CreateDoubleArray(v, n); }
+static cJSON *vec(const double *v, int n)
+{
+    return cJSON_CreateDoubleArray(v, n);
+}
 
 static cJSON *quality_json(const mc_mesh *m, const mc_quality_summary *q)
 {
@@ -511,8 +519,9 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddNumberToObject(fit, "residual_mm", p->fit.residual * mm);
         cJSON_AddNumberToObject(fit, "residual_pct", 100 * p->fit.residual / L);
         cJSON_AddNumberToObject(fit, "dffd_smoothness", p->fit.smooth_used);
-        cJSON_AddStringToObject(root, "arches", p->open_arches ? "open (no tyres in the photo): the template's wheels are left out"
-                                                                : "with wheels");
+        cJSON_AddStringToObject(root, "arches",
+                                p->open_arches ? "open (no tyres in the photo): the template's wheels are left out"
+                                               : "with wheels");
         cJSON *wh = cJSON_AddArrayToObject(root, "wheels");
         for (int w = 0; w < p->fit.wheel_parts; w++) {
             cJSON *o = cJSON_CreateObject();
@@ -645,7 +654,8 @@ mc_status mc_lattice_pair_read(const char *path, mc_lattice *cb0, mc_lattice *cb
         bad = "\"origin\" and \"size\" must be 3 numbers each";
     else if (!cJSON_IsArray(ax) || cJSON_GetArraySize(ax) != 3)
         bad = "\"axes\" must be 3 rows of 3";
-    else if (!cJSON_IsString(basis) || (strcmp(basis->valuestring, "bspline") && strcmp(basis->valuestring, "bernstein")))
+    else if (!cJSON_IsString(basis) ||
+             (strcmp(basis->valuestring, "bspline") && strcmp(basis->valuestring, "bernstein")))
         bad = "\"basis\" must be \"bspline\" or \"bernstein\"";
     for (int a = 0; a < 3 && !bad; a++) {
         const cJSON *row = cJSON_GetArrayItem(ax, a);

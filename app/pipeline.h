@@ -25,7 +25,7 @@ typedef struct mc_pipeline_options {
 typedef struct mc_pipeline {
     char template_name[256]; /* "sedan", "leaf" or the file's name */
     int builtin;
-    mc_loaded tmpl;          /* the template (and its deck, to write it back patched) */
+    mc_loaded tmpl; /* the template (and its deck, to write it back patched) */
     mc_template_profile prof;
     mc_fit fit;
     mc_contour_workspace ws;
@@ -33,7 +33,7 @@ typedef struct mc_pipeline {
     int have_contour;
     mc_pipeline_options opt;
     double ms_template, ms_analyze, ms_contour, ms_fit; /* the last call of each */
-    mc_status fit_status;    /* of the last frame: MC_OK, or MC_ERR_NUMERIC for an inverted element */
+    mc_status fit_status; /* of the last frame: MC_OK, or MC_ERR_NUMERIC for an inverted element */
     /* the template without its wheels, for a photo with open arches (a clay buck): built
      * when first needed; after a frame that found no tyres it is swapped in as the
      * template (tmpl, prof, fit), and `open_arches` says so */

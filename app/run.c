@@ -53,25 +53,34 @@ static int parse_run(int argc, char **argv, run_args *a, const char *cmd)
 {
     for (int i = 1; i < argc; i++) {
         const char *k = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(k, "--template") && v) { a->tmpl = v; i++; }
-        else if (!strcmp(k, "--image") && v) { a->image = v; i++; }
-        else if (!strcmp(k, "--input") && v) {
+        if (!strcmp(k, "--template") && v) {
+            a->tmpl = v;
+            i++;
+        } else if (!strcmp(k, "--image") && v) {
+            a->image = v;
+            i++;
+        } else if (!strcmp(k, "--input") && v) {
             if (strncmp(v, "file:", 5) != 0)
                 return usage_error(cmd, "--input '%s': only file:PATH for now (cameras come with live capture)", v);
             a->image = v + 5 + (strncmp(v, "file://", 7) == 0 ? 2 : 0);
             i++;
-        } else if (!strcmp(k, "-o") && v) { a->dir = v; i++; }
-        else if (!strcmp(k, "--features") && v) { a->pins = v; i++; }
-        else if (!strcmp(k, "--fixed") && v) {
+        } else if (!strcmp(k, "-o") && v) {
+            a->dir = v;
+            i++;
+        } else if (!strcmp(k, "--features") && v) {
+            a->pins = v;
+            i++;
+        } else if (!strcmp(k, "--fixed") && v) {
             if (a->fixed_count == 16)
                 return usage_error(cmd, "at most 16 --fixed sets (at '%s')", v);
             a->fixed[a->fixed_count++] = v;
             i++;
         } else if (!strcmp(k, "--scale") && v) {
-            mc_scale_mode m = !strcmp(v, "length") ? MC_SCALE_LENGTH
+            mc_scale_mode m = !strcmp(v, "length")      ? MC_SCALE_LENGTH
                               : !strcmp(v, "wheelbase") ? MC_SCALE_WHEELBASE
-                              : !strcmp(v, "calib") ? MC_SCALE_CALIB
-                              : !strcmp(v, "free") ? MC_SCALE_FREE : (mc_scale_mode)-1;
+                              : !strcmp(v, "calib")     ? MC_SCALE_CALIB
+                              : !strcmp(v, "free")      ? MC_SCALE_FREE
+                                                        : (mc_scale_mode)-1;
             if ((int)m < 0)
                 return usage_error(cmd, "unknown --scale '%s' (length, wheelbase, calib, free)", v);
             a->o.fit.align.scale_mode = m;
@@ -165,8 +174,10 @@ static int run_job(const char *cmd, run_args *a)
             code = EXIT_RUNTIME;
         }
         if (p.contour.touches_border)
-            fprintf(stderr, "morphcam %s: %s: warning: the object touches the frame's edge; the contour follows the "
-                            "edge there\n", cmd, a->image);
+            fprintf(stderr,
+                    "morphcam %s: %s: warning: the object touches the frame's edge; the contour follows the "
+                    "edge there\n",
+                    cmd, a->image);
         mc_status ws = mc_pipeline_write(&p, &im, a->image, a->dir, t2 - t1, msg, sizeof msg);
         if (ws) {
             fprintf(stderr, "morphcam %s: %s\n", cmd, msg);
@@ -258,10 +269,16 @@ int mc_cmd_deform(int argc, char **argv)
     const char *mesh = NULL, *lat = NULL, *out = NULL;
     for (int i = 1; i < argc; i++) {
         const char *k = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(k, "--lattice") && v) { lat = v; i++; }
-        else if (!strcmp(k, "-o") && v) { out = v; i++; }
-        else if (k[0] != '-' && !mesh) mesh = k;
-        else return usage_error("deform", "unknown or incomplete option '%s'", k);
+        if (!strcmp(k, "--lattice") && v) {
+            lat = v;
+            i++;
+        } else if (!strcmp(k, "-o") && v) {
+            out = v;
+            i++;
+        } else if (k[0] != '-' && !mesh)
+            mesh = k;
+        else
+            return usage_error("deform", "unknown or incomplete option '%s'", k);
     }
     if (!mesh || !lat || !out)
         return usage_error("deform", "needs MESH, --lattice cb1.json and -o OUT%s", NULL);

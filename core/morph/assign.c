@@ -10,10 +10,10 @@
 #include <math.h>
 #include <stdint.h>
 /* the tuning, measured on the generated studio cars (tests/core/morph/test_fit.c) */
-enum { SHARP_DEG = 30 };            /* a template turn that makes a corner an anchor candidate */
+enum { SHARP_DEG = 30 };               /* a template turn that makes a corner an anchor candidate */
 static const double APEX_REACH = 0.01; /* of the perimeter, around the guess */
 static const double STRONG_FRAC = 0.7; /* the photo's corner must be this sharp to anchor */
-static const double PHI_W = 0.01;   /* weight of the template's proportions in the polyline fit */
+static const double PHI_W = 0.01;      /* weight of the template's proportions in the polyline fit */
 #include <stdlib.h>
 #include <string.h>
 
@@ -130,7 +130,9 @@ static int polyline_fit(const double *uv, const double *cum, size_t n, double P,
      * straying from where the template has it (phi: fraction of the stretch) */
     double unit = 1.0 / ((double)N * (0.01 * len) * (0.01 * len));
 #define ERR(i, j) (unit * seg_err(x, y, sx, sy, sxx, syy, sxy, i, j))
-#define PRIOR(v, i) (PHI_W * ((double)(i) / (double)(N - 1) - phi[(v) - 1]) * ((double)(i) / (double)(N - 1) - phi[(v) - 1]) / (0.05 * 0.05))
+#define PRIOR(v, i)                                                                                                    \
+    (PHI_W * ((double)(i) / (double)(N - 1) - phi[(v)-1]) * ((double)(i) / (double)(N - 1) - phi[(v)-1]) /             \
+     (0.05 * 0.05))
     for (size_t j = 0; j < N; j++) {
         E[j] = ERR(0, j);
         from[j] = 0;

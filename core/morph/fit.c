@@ -38,8 +38,8 @@ void mc_fit_analyze_defaults(mc_analyze_options *o)
 
 static mc_status lattice_copy(mc_lattice *dst, const mc_lattice *src)
 {
-    mc_status st = mc_lattice_init(dst, src->l, src->m, src->n, src->basis, src->origin,
-                                   (const double(*)[3])src->axis, src->size);
+    mc_status st =
+        mc_lattice_init(dst, src->l, src->m, src->n, src->basis, src->origin, (const double(*)[3])src->axis, src->size);
     if (!st)
         memcpy(dst->ctrl, src->ctrl, sizeof(double) * 3 * (size_t)src->l * src->m * src->n);
     return st;
@@ -213,7 +213,8 @@ static void fit_wheels(mc_fit *fit, const double *P0, size_t NP)
                 double du = P0[2 * q] - cuv[0], dv = P0[2 * q + 1] - cuv[1];
                 if (hypot(du, dv) > 1.03 * r || dv > 0)
                     continue;
-                double eu = mu + sc * du - (fit->cb1[2 * q] - cuv[0]), ev = mv + sc * dv - (fit->cb1[2 * q + 1] - cuv[1]);
+                double eu = mu + sc * du - (fit->cb1[2 * q] - cuv[0]),
+                       ev = mv + sc * dv - (fit->cb1[2 * q + 1] - cuv[1]);
                 rms += (eu * eu + ev * ev) / N;
             }
             rms = sqrt(rms);
@@ -289,8 +290,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     mc__resample_closed(al, n, KI, img);
     const double *P0 = prof->cb0.polygon.uv;
     for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
-        seg_deviation(P0, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].before_mean,
-                      &fit->dev[k].before_max);
+        seg_deviation(P0, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].before_mean, &fit->dev[k].before_max);
     fit_wheels(fit, P0, NP);
     if (p.check_open_arches && fit->wheel_parts) {
         /* no tyre where the template has one: the photo shows open arches */
@@ -300,7 +300,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
                 seen = 1;
                 /* the outline does not fit, and fits best lifted into the body: the photo's
                  * contour runs up an arch where the template has a tyre on the ground */
-                open &= fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w] && fit->wheel_rise[w] > 0.3 * fit->wheel_radius[w];
+                open &=
+                    fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w] && fit->wheel_rise[w] > 0.3 * fit->wheel_radius[w];
             }
         if (seen && open) {
             free(img);
@@ -321,91 +322,91 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     fit->smooth_used = smooth0;
     double t4 = t3, t5 = t3, t6 = t3;
     for (int attempt = 0; attempt < 4; attempt++) {
-    p.dffd.smooth = smooth0 * pow(10, attempt);
-    fit->smooth_used = p.dffd.smooth;
-    memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
-           sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
-    for (size_t q = 0; q < NP; q++) {
-        view_point(&prof->view, P0 + 2 * q, pts + 3 * q);
-        duv[2 * q] = fit->cb1[2 * q] - P0[2 * q];
-        duv[2 * q + 1] = fit->cb1[2 * q + 1] - P0[2 * q + 1];
-    }
-    size_t np = NP, seen = 0;
-    memset(fx, 0, NP + nfix_used);
-    for (size_t i = 0; i < T->node_count; i++)
-        if (fit->node_fixed[i] && seen++ % fix_step == 0 && np < NP + nfix_used) {
-            memcpy(pts + 3 * np, T->xyz + 3 * i, 3 * sizeof(double));
-            duv[2 * np] = duv[2 * np + 1] = 0;
-            fx[np++] = 1;
+        p.dffd.smooth = smooth0 * pow(10, attempt);
+        fit->smooth_used = p.dffd.smooth;
+        memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
+               sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
+        for (size_t q = 0; q < NP; q++) {
+            view_point(&prof->view, P0 + 2 * q, pts + 3 * q);
+            duv[2 * q] = fit->cb1[2 * q] - P0[2 * q];
+            duv[2 * q + 1] = fit->cb1[2 * q + 1] - P0[2 * q + 1];
         }
-    st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
-    t4 = mc__now_ms();
-    if (!st) {
-        /* every body node by the FFD; fixed nodes stay; wheels move with their centres */
-        double *X = fit->morphed.xyz;
-        const double *X0 = T->xyz;
-        const mc_lattice *L = &fit->lattice;
-        const signed char *wn = fit->wheel_of_node;
-        const unsigned char *nf = fit->node_fixed;
-#pragma omp parallel for schedule(static) if (T->node_count > 20000)
-        for (long i = 0; i < (long)T->node_count; i++) {
-            if (wn[i] >= 0 || nf[i]) {
-                memcpy(X + 3 * i, X0 + 3 * i, 3 * sizeof(double));
-                continue;
-            }
-            mc_lattice_eval(L, X0 + 3 * i, X + 3 * i);
-        }
-        /* wheels fitted before the DFFD; with too few points on its outline, a wheel
-         * moves with the map at its centre */
-        const mc_view *vw = &prof->view;
-        for (int w = 0; w < fit->wheel_parts; w++)
-            if (fit->wheel_points[w] < 4) {
-                double c1[3];
-                mc_lattice_eval(L, fit->wheel_centre[w], c1);
-                for (int d = 0; d < 3; d++)
-                    fit->wheel_move[w][d] = c1[d] - fit->wheel_centre[w][d];
-            }
+        size_t np = NP, seen = 0;
+        memset(fx, 0, NP + nfix_used);
         for (size_t i = 0; i < T->node_count; i++)
-            if (wn[i] >= 0 && !nf[i]) {
-                int w = wn[i];
-                const double *c0 = fit->wheel_centre[w];
-                /* in the view plane scaled about the centre; across (w) as it was */
-                double r[3], ru = 0, rv = 0;
-                for (int d = 0; d < 3; d++)
-                    r[d] = X0[3 * i + d] - c0[d];
-                for (int d = 0; d < 3; d++) {
-                    ru += r[d] * vw->u[d];
-                    rv += r[d] * vw->v[d];
+            if (fit->node_fixed[i] && seen++ % fix_step == 0 && np < NP + nfix_used) {
+                memcpy(pts + 3 * np, T->xyz + 3 * i, 3 * sizeof(double));
+                duv[2 * np] = duv[2 * np + 1] = 0;
+                fx[np++] = 1;
+            }
+        st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
+        t4 = mc__now_ms();
+        if (!st) {
+            /* every body node by the FFD; fixed nodes stay; wheels move with their centres */
+            double *X = fit->morphed.xyz;
+            const double *X0 = T->xyz;
+            const mc_lattice *L = &fit->lattice;
+            const signed char *wn = fit->wheel_of_node;
+            const unsigned char *nf = fit->node_fixed;
+#pragma omp parallel for schedule(static) if (T->node_count > 20000)
+            for (long i = 0; i < (long)T->node_count; i++) {
+                if (wn[i] >= 0 || nf[i]) {
+                    memcpy(X + 3 * i, X0 + 3 * i, 3 * sizeof(double));
+                    continue;
                 }
-                double k = fit->wheel_scale[w] - 1;
-                for (int d = 0; d < 3; d++)
-                    X[3 * i + d] = X0[3 * i + d] + fit->wheel_move[w][d] + k * (ru * vw->u[d] + rv * vw->v[d]);
+                mc_lattice_eval(L, X0 + 3 * i, X + 3 * i);
             }
-        /* deviation after: the morphed control polygon against the image contour */
-        double *P1 = malloc(2 * NP * sizeof *P1);
-        if (P1) {
-            for (size_t q = 0; q < NP; q++) {
-                double m3[3];
-                mc_lattice_eval(L, pts + 3 * q, m3);
-                mc_view_project(&prof->view, m3, P1 + 2 * q);
+            /* wheels fitted before the DFFD; with too few points on its outline, a wheel
+             * moves with the map at its centre */
+            const mc_view *vw = &prof->view;
+            for (int w = 0; w < fit->wheel_parts; w++)
+                if (fit->wheel_points[w] < 4) {
+                    double c1[3];
+                    mc_lattice_eval(L, fit->wheel_centre[w], c1);
+                    for (int d = 0; d < 3; d++)
+                        fit->wheel_move[w][d] = c1[d] - fit->wheel_centre[w][d];
+                }
+            for (size_t i = 0; i < T->node_count; i++)
+                if (wn[i] >= 0 && !nf[i]) {
+                    int w = wn[i];
+                    const double *c0 = fit->wheel_centre[w];
+                    /* in the view plane scaled about the centre; across (w) as it was */
+                    double r[3], ru = 0, rv = 0;
+                    for (int d = 0; d < 3; d++)
+                        r[d] = X0[3 * i + d] - c0[d];
+                    for (int d = 0; d < 3; d++) {
+                        ru += r[d] * vw->u[d];
+                        rv += r[d] * vw->v[d];
+                    }
+                    double k = fit->wheel_scale[w] - 1;
+                    for (int d = 0; d < 3; d++)
+                        X[3 * i + d] = X0[3 * i + d] + fit->wheel_move[w][d] + k * (ru * vw->u[d] + rv * vw->v[d]);
+                }
+            /* deviation after: the morphed control polygon against the image contour */
+            double *P1 = malloc(2 * NP * sizeof *P1);
+            if (P1) {
+                for (size_t q = 0; q < NP; q++) {
+                    double m3[3];
+                    mc_lattice_eval(L, pts + 3 * q, m3);
+                    mc_view_project(&prof->view, m3, P1 + 2 * q);
+                }
+                for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
+                    seg_deviation(P1, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].after_mean,
+                                  &fit->dev[k].after_max);
+                free(P1);
+            } else {
+                st = MC_ERR_NOMEM;
             }
-            for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
-                seg_deviation(P1, a, prof->cb0.poly_per_segment[k], img, KI, &fit->dev[k].after_mean,
-                              &fit->dev[k].after_max);
-            free(P1);
-        } else {
-            st = MC_ERR_NOMEM;
         }
-    }
-    t5 = mc__now_ms();
-    if (!st)
-        st = mc_quality_summarize(&fit->morphed, &p.limits, fit->q_after);
-    t6 = mc__now_ms();
-    if (st)
-        break;
-    const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
-    if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed)
-        break;
+        t5 = mc__now_ms();
+        if (!st)
+            st = mc_quality_summarize(&fit->morphed, &p.limits, fit->q_after);
+        t6 = mc__now_ms();
+        if (st)
+            break;
+        const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
+        if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed)
+            break;
     }
     free(img);
     free(al);

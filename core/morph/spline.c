@@ -109,7 +109,8 @@ mc_status mc_spline_closed_eval(const double *pts, size_t n_in, const double *s,
         double hh = h[lo], A = (cum[lo + 1] - x) / hh, B = 1 - A;
         for (int d = 0; d < 2; d++) {
             double Mi = M[d * n + lo], Mj = M[d * n + j];
-            out[2 * k + d] = A * p[2 * lo + d] + B * p[2 * j + d] + ((A * A * A - A) * Mi + (B * B * B - B) * Mj) * hh * hh / 6;
+            out[2 * k + d] =
+                A * p[2 * lo + d] + B * p[2 * j + d] + ((A * A * A - A) * Mi + (B * B * B - B) * Mj) * hh * hh / 6;
         }
     }
 done:

@@ -35,13 +35,13 @@ typedef enum mc_facing {
 typedef struct mc_align_params {
     mc_scale_mode scale_mode;
     mc_facing facing;
-    double units_per_px;   /* MC_SCALE_CALIB: model units per image px at the object */
-    int rotate;            /* [0] 1: estimate an in-plane rotation (a camera rolled off level) */
+    double units_per_px;     /* MC_SCALE_CALIB: model units per image px at the object */
+    int rotate;              /* [0] 1: estimate an in-plane rotation (a camera rolled off level) */
     double max_rotation_deg; /* [10]; 90 or more: any orientation (a leaf on the table), from the
                                 principal axes' angle both ways round, +-30 deg around each */
-    int anchor_bottom;     /* 1: the bottoms coincide (a car on the ground: side/front views); 0: the
-                              translation that fits best */
-    int iterations;        /* [20] ICP iterations */
+    int anchor_bottom;       /* 1: the bottoms coincide (a car on the ground: side/front views); 0: the
+                                translation that fits best */
+    int iterations;          /* [20] ICP iterations */
 } mc_align_params;
 
 /** A similarity from image pixels (x right, y down) to the view plane (u, v):
@@ -49,7 +49,7 @@ typedef struct mc_align_params {
 typedef struct mc_similarity {
     double a[4]; /* row-major 2 x 2 */
     double t[2];
-    double scale;        /* model units per px */
+    double scale; /* model units per px */
     double rotation_deg;
     int mirrored;
 } mc_similarity;
@@ -69,11 +69,11 @@ mc_status mc_align(const double *xy, size_t n, const mc_polygon *tmpl, const mc_
 
 /** Where a template feature lies on the image contour. */
 typedef struct mc_feature_hit {
-    size_t index;       /* image contour point */
-    double xy[2];       /* its position, image px */
-    double uv[2];       /* aligned, model units */
-    double confidence;  /* 0 .. 1: agreement of position and corner angle with the template's */
-    int pinned;         /* 1: placed by the user */
+    size_t index;      /* image contour point */
+    double xy[2];      /* its position, image px */
+    double uv[2];      /* aligned, model units */
+    double confidence; /* 0 .. 1: agreement of the turning-angle profiles with the template's there */
+    int pinned;        /* 1: placed by the user */
 } mc_feature_hit;
 
 /** A user's pin: feature `name` at pixel (x, y). */
@@ -82,11 +82,15 @@ typedef struct mc_feature_pin {
     double xy[2];
 } mc_feature_pin;
 
-/** Finds each of the template's features on the image contour: both contours are
- *  normalised to their bounding boxes (so a taller or shorter body still matches), each
- *  feature goes to the nearest image point, a corner of the template goes to the
- *  strongest corner of the same sense within 3 % of the perimeter, and the contour
- *  order is kept. Pins (may be NULL) override by name; a pin naming no feature is
+/** Finds each of the template's features on the image contour, in contour order.
+ *  Sharp features (a turn of 30 deg or more over +-1 % of the perimeter: bumper corners,
+ *  arch ends, a leaf's tip) go to the photo's sharpest corner of the same sense near
+ *  where the box-normalised template has them, and anchor the rest when the photo's
+ *  corner is at least 0.7 as sharp. The features between two anchors come from the best
+ *  polyline through that stretch (least squares, the template's proportions as a weak
+ *  prior); one whose vertex turns the wrong way (a corner the photo lacks) is left out
+ *  and placed by arc length. Rounded corners then move to their half-turn point between
+ *  their legs. Pins (may be NULL) override by name; a pin naming no feature is
  *  MC_ERR_INVALID_ARG with its index in *bad_pin (may be NULL). out holds
  *  prof->feature_count hits. */
 mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, size_t n, const mc_similarity *sim,
@@ -108,9 +112,9 @@ mc_status mc_cb1_build(const mc_template_profile *prof, const double *xy, size_t
 
 /** DFFD options; zero fields take the defaults. */
 typedef struct mc_dffd_params {
-    double smooth;      /* [1e-3] weight of the membrane regulariser on the control displacements,
-                           relative to the constraints' */
-    double ridge;       /* [1e-8] minimum-norm term */
+    double smooth;       /* [1e-3] weight of the thin-plate regulariser on the control displacements,
+                            relative to the constraints' */
+    double ridge;        /* [1e-8] minimum-norm term */
     double fixed_weight; /* [100] weight of a fixed point's constraint relative to a target's */
 } mc_dffd_params;
 
@@ -151,32 +155,32 @@ typedef struct mc_segment_dev {
 /** The fit's state, kept from frame to frame (live capture). Build with mc_fit_init,
  *  free with mc_fit_free. */
 typedef struct mc_fit {
-    const mc_mesh *tmpl;       /* not owned */
+    const mc_mesh *tmpl;             /* not owned */
     const mc_template_profile *prof; /* not owned */
-    mc_mesh morphed;           /* a copy of the template with morphed coordinates */
-    mc_lattice lattice;        /* CB0 displaced to CB1 */
-    double *cb1;               /* 2 * polygon count */
-    mc_feature_hit *hits;      /* feature_count */
-    mc_segment_dev *dev;       /* segment_count */
+    mc_mesh morphed;                 /* a copy of the template with morphed coordinates */
+    mc_lattice lattice;              /* CB0 displaced to CB1 */
+    double *cb1;                     /* 2 * polygon count */
+    mc_feature_hit *hits;            /* feature_count */
+    mc_segment_dev *dev;             /* segment_count */
     mc_similarity sim;
     double align_rms;
-    double residual;           /* largest distance of the morphed CB0 polygon to CB1 */
-    double smooth_used;        /* the DFFD smoothness of the result: raised tenfold (up to 1000x)
-                                  while a morph folds elements */
-    double length;             /* the template contour's extent along u */
-    int wheel_parts;           /* count of wheel_* parts (at most 8), moved rigidly */
+    double residual;            /* largest distance of the morphed CB0 polygon to CB1 */
+    double smooth_used;         /* the DFFD smoothness of the result: raised tenfold (up to 1000x)
+                                   while a morph folds elements */
+    double length;              /* the template contour's extent along u */
+    int wheel_parts;            /* count of wheel_* parts (at most 8), moved rigidly */
     signed char *wheel_of_node; /* wheel (index into wheel_part_id) of each node, -1 for the body */
     int64_t wheel_part_id[8];
     double wheel_centre[8][3], wheel_move[8][3];
-    double wheel_scale[8];     /* in-plane scale of each wheel, fitted to the tyre's outline */
-    double wheel_radius[8];    /* in the view plane, template */
-    double wheel_rms[8];       /* what the wheel's fit leaves between its outline and CB1 */
-    int wheel_points[8];       /* CB0 points on the wheel's lower outline */
-    double wheel_rise[8];      /* the fit's shift of the wheel along v (up) */
-    unsigned char *node_fixed; /* nodes of fixed sets */
+    double wheel_scale[8];                  /* in-plane scale of each wheel, fitted to the tyre's outline */
+    double wheel_radius[8];                 /* in the view plane, template */
+    double wheel_rms[8];                    /* what the wheel's fit leaves between its outline and CB1 */
+    int wheel_points[8];                    /* CB0 points on the wheel's lower outline */
+    double wheel_rise[8];                   /* the fit's shift of the wheel along v (up) */
+    unsigned char *node_fixed;              /* nodes of fixed sets */
     mc_quality_summary *q_before, *q_after; /* part_count + 1 each */
-    int inverted;              /* elements inverted or collapsed by the morph */
-    int frames;                /* frames fitted so far */
+    int inverted;                           /* elements inverted or collapsed by the morph */
+    int frames;                             /* frames fitted so far */
     double ms_align, ms_features, ms_cb1, ms_dffd, ms_apply, ms_quality;
 } mc_fit;
 
@@ -190,8 +194,7 @@ void mc_fit_analyze_defaults(mc_analyze_options *o);
  *  copies the mesh, finds wheel parts and fixed sets, computes the quality before.
  *  MC_ERR_INVALID_ARG for a profile without features or CB0, or a fixed set that does
  *  not exist. */
-mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profile *prof,
-                      const mc_fit_params *params);
+mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profile *prof, const mc_fit_params *params);
 void mc_fit_free(mc_fit *fit);
 
 /** One frame: aligns the image contour, assigns the features, builds CB1, solves the

@@ -23,11 +23,11 @@ static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", 
 
 typedef struct fit_score {
     double iou, mean_pct, max_pct;
-    double code_pct;        /* worst code */
+    double code_pct; /* worst code */
     const char *worst_code;
     double aspect_before, aspect_after;
     int inverted;
-    double flat_dev;        /* largest spread across the width of nodes that shared (x, z) */
+    double flat_dev; /* largest spread across the width of nodes that shared (x, z) */
     double rotation_deg;
     int mirrored;
 } fit_score;
@@ -58,7 +58,10 @@ static void ctx_init_open(tmpl_ctx *c, int leaf, int open_arches)
     c->close_radius = leaf || open_arches ? 0 : 0.006 * fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
 }
 
-static void ctx_init(tmpl_ctx *c, int leaf) { ctx_init_open(c, leaf, 0); }
+static void ctx_init(tmpl_ctx *c, int leaf)
+{
+    ctx_init_open(c, leaf, 0);
+}
 
 static void ctx_free(tmpl_ctx *c)
 {
@@ -246,9 +249,8 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
                   "aspect %.2f -> %.2f, inverted %d, flat %.2g, residual %.2f, times align %.1f features %.1f cb1 %.1f "
                   "dffd %.1f apply %.1f quality %.1f ms\n",
                   style_name[p->style], p->seed, out->iou, out->mean_pct, out->max_pct, out->worst_code, out->code_pct,
-                  out->aspect_before, out->aspect_after, out->inverted, out->flat_dev, c->fit.residual,
-                  c->fit.ms_align, c->fit.ms_features, c->fit.ms_cb1, c->fit.ms_dffd, c->fit.ms_apply,
-                  c->fit.ms_quality);
+                  out->aspect_before, out->aspect_after, out->inverted, out->flat_dev, c->fit.residual, c->fit.ms_align,
+                  c->fit.ms_features, c->fit.ms_cb1, c->fit.ms_dffd, c->fit.ms_apply, c->fit.ms_quality);
     free(px);
     mc_polygon_free(&sil);
     mc_contour_result_free(&r);
@@ -274,8 +276,8 @@ static void sedan_onto_four_styles(void **state)
     for (int style = 0; style < 4; style++)
         for (int colour = 0; colour < 3; colour += 2)
             for (unsigned seed = 0; seed < 2; seed++) {
-                studio p = {1280, 720, style, colour, 50u + seed * 13 + (unsigned)(3 * style + colour), 0, 1, 90, 0.008,
-                            0.7, 0};
+                studio p = {1280, 720,   style, colour, 50u + seed * 13 + (unsigned)(3 * style + colour), 0, 1,
+                            90,   0.008, 0.7,   0};
                 fit_score s;
                 assert_true(fit_one(&c, &p, &s));
                 assert_true(s.iou >= 0.98);
@@ -283,7 +285,7 @@ static void sedan_onto_four_styles(void **state)
                 assert_true(s.max_pct <= 1.5);
                 assert_int_equal(s.inverted, 0);
                 assert_true(s.flat_dev < 1e-6);
-                assert_int_equal(s.mirrored, 0); /* the generator's cars face left, as the template */
+                assert_int_equal(s.mirrored, 0);          /* the generator's cars face left, as the template */
                 assert_true(fabs(s.rotation_deg) < 1e-9); /* no rotation unless asked */
                 worst_code[style] = fmax(worst_code[style], s.code_pct);
                 worst_growth[style] = fmax(worst_growth[style], s.aspect_after / s.aspect_before);
@@ -436,7 +438,7 @@ static void dffd_reaches_a_reachable_target(void **state)
         mc_lattice_eval(&L, pts + 3 * q, a);
         mc_lattice_eval(&L, p2, b);
         assert_true(fabs(a[0] - b[0]) < 1e-9 && fabs(a[1] - b[1]) < 1e-9); /* the same across w */
-        assert_true(fabs(a[2] - pts[3 * q + 2]) < 1e-9);                 /* and w untouched */
+        assert_true(fabs(a[2] - pts[3 * q + 2]) < 1e-9);                   /* and w untouched */
     }
     /* a lattice pair applied to points is the map the solve made */
     double x[3] = {500, 200, 50}, y[3];
@@ -522,7 +524,8 @@ static void the_lattice_pair_is_the_fit(void **state)
                 if (a == SIZE_MAX)
                     a = i;
                 else if (fabs(c.mesh.xyz[3 * i + 1] - c.mesh.xyz[3 * a + 1]) < 1e-9 &&
-                         hypot(c.mesh.xyz[3 * i] - c.mesh.xyz[3 * a], c.mesh.xyz[3 * i + 2] - c.mesh.xyz[3 * a + 2]) > 50)
+                         hypot(c.mesh.xyz[3 * i] - c.mesh.xyz[3 * a], c.mesh.xyz[3 * i + 2] - c.mesh.xyz[3 * a + 2]) >
+                             50)
                     b = i;
             }
         assert_true(b != SIZE_MAX);
@@ -538,12 +541,9 @@ static void the_lattice_pair_is_the_fit(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(spline_through_a_circle),
-        cmocka_unit_test(dffd_reaches_a_reachable_target),
-        cmocka_unit_test(bad_input_is_refused),
-        cmocka_unit_test(the_lattice_pair_is_the_fit),
-        cmocka_unit_test(sedan_onto_four_styles),
-        cmocka_unit_test(open_arches),
+        cmocka_unit_test(spline_through_a_circle), cmocka_unit_test(dffd_reaches_a_reachable_target),
+        cmocka_unit_test(bad_input_is_refused),    cmocka_unit_test(the_lattice_pair_is_the_fit),
+        cmocka_unit_test(sedan_onto_four_styles),  cmocka_unit_test(open_arches),
         cmocka_unit_test(leaf_onto_leaves),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
