@@ -116,7 +116,9 @@ mc_status mc_pipeline_open(mc_pipeline *p, const char *spec, const mc_pipeline_o
     st = mc_fit_init(&p->fit, &p->tmpl.mesh, &p->prof, &p->opt.fit);
     if (st) {
         snprintf(msg, cap, "%s: %s", spec,
-                 st == MC_ERR_INVALID_ARG ? "a --fixed node set does not exist in the template" : mc_status_str(st));
+                 st == MC_ERR_INVALID_ARG
+                     ? "a --fixed node set, or a --rigid node set or part, does not exist in the template"
+                     : mc_status_str(st));
         mc_pipeline_close(p);
         return st;
     }

@@ -36,14 +36,15 @@ static const char *run_help =
     "                          plan view, where the object may lie any way round)\n"
     "  --features PINS.json    {\"pins\": {\"nose\": [x, y], ...}} pins codes to image pixels\n"
     "  --fixed SET             a node set that must stay put (repeatable)\n"
+    "  --rigid NAME            a node set or part that moves as a whole, its shape kept (repeatable)\n"
     "  --open-arches           built-in sedan without wheels (a clay body buck)\n"
     "  --nodes N               node target of a built-in template\n"
     "  --mu M                  GVF regularisation of the contour (noisier images: larger)\n";
 
 typedef struct run_args {
     const char *tmpl, *image, *dir, *pins;
-    const char *fixed[16];
-    size_t fixed_count;
+    const char *fixed[16], *rigid[16];
+    size_t fixed_count, rigid_count;
     mc_pipeline_options o;
     double mm_per_px;
     int facing_lr; /* 0 auto, 1 left, 2 right */
@@ -74,6 +75,11 @@ static int parse_run(int argc, char **argv, run_args *a, const char *cmd)
             if (a->fixed_count == 16)
                 return usage_error(cmd, "at most 16 --fixed sets (at '%s')", v);
             a->fixed[a->fixed_count++] = v;
+            i++;
+        } else if (!strcmp(k, "--rigid") && v) {
+            if (a->rigid_count == 16)
+                return usage_error(cmd, "at most 16 --rigid names (at '%s')", v);
+            a->rigid[a->rigid_count++] = v;
             i++;
         } else if (!strcmp(k, "--scale") && v) {
             mc_scale_mode m = !strcmp(v, "length")      ? MC_SCALE_LENGTH
@@ -130,6 +136,8 @@ static int run_job(const char *cmd, run_args *a)
     a->o.fit.pin_count = pin_count;
     a->o.fit.fixed_sets = a->fixed;
     a->o.fit.fixed_set_count = a->fixed_count;
+    a->o.fit.rigid_sets = a->rigid;
+    a->o.fit.rigid_set_count = a->rigid_count;
     double t0 = mc_now_ms();
     mc_pipeline p;
     st = mc_pipeline_open(&p, a->tmpl, &a->o, msg, sizeof msg);

@@ -18,6 +18,7 @@ void mc_fit_free(mc_fit *fit)
     free(fit->dev);
     free(fit->wheel_of_node);
     free(fit->node_fixed);
+    free(fit->node_rigid);
     free(fit->q_before);
     free(fit->q_after);
     memset(fit, 0, sizeof *fit);
@@ -62,10 +63,11 @@ mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profil
         fit->dev = calloc(S ? S : 1, sizeof *fit->dev);
         fit->wheel_of_node = malloc(tmpl->node_count);
         fit->node_fixed = calloc(tmpl->node_count, 1);
+        fit->node_rigid = calloc(tmpl->node_count, 1);
         fit->q_before = calloc(tmpl->part_count + 1, sizeof *fit->q_before);
         fit->q_after = calloc(tmpl->part_count + 1, sizeof *fit->q_after);
-        if (!fit->cb1 || !fit->hits || !fit->dev || !fit->wheel_of_node || !fit->node_fixed || !fit->q_before ||
-            !fit->q_after)
+        if (!fit->cb1 || !fit->hits || !fit->dev || !fit->wheel_of_node || !fit->node_fixed || !fit->node_rigid ||
+            !fit->q_before || !fit->q_after)
             st = MC_ERR_NOMEM;
     }
     if (st) {
@@ -113,6 +115,43 @@ mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profil
             for (size_t q = 0; q < tmpl->sets[s].count; q++)
                 fit->node_fixed[tmpl->sets[s].nodes[q]] = 1;
         }
+    /* rigid groups: a node set, else a part (all its elements' nodes) */
+    if (params && params->rigid_set_count > 16) {
+        mc_fit_free(fit);
+        return MC_ERR_INVALID_ARG;
+    }
+    for (size_t k = 0; params && k < params->rigid_set_count; k++) {
+        const char *name = params->rigid_sets[k];
+        long s = mc_mesh_find_set(tmpl, name);
+        size_t members = 0;
+        if (s >= 0)
+            for (size_t q = 0; q < tmpl->sets[s].count; q++, members++)
+                fit->node_rigid[tmpl->sets[s].nodes[q]] = (unsigned char)(k + 1);
+        else
+            for (size_t pi = 0; pi < tmpl->part_count; pi++)
+                if (!strcmp(tmpl->parts[pi].name, name))
+                    for (size_t e = 0; e < tmpl->elem_count; e++)
+                        if (tmpl->elem_part[e] == tmpl->parts[pi].id)
+                            for (size_t c = tmpl->elem_start[e]; c < tmpl->elem_start[e + 1]; c++, members++)
+                                fit->node_rigid[tmpl->conn[c]] = (unsigned char)(k + 1);
+        if (!members) {
+            mc_fit_free(fit);
+            return MC_ERR_INVALID_ARG;
+        }
+        fit->rigid_groups = (int)k + 1;
+    }
+    for (int g = 0; g < fit->rigid_groups; g++) {
+        double c[3] = {0, 0, 0};
+        size_t cnt = 0;
+        for (size_t i = 0; i < tmpl->node_count; i++)
+            if (fit->node_rigid[i] == g + 1) {
+                for (int d = 0; d < 3; d++)
+                    c[d] += tmpl->xyz[3 * i + d];
+                cnt++;
+            }
+        for (int d = 0; d < 3; d++)
+            fit->rigid_centre[g][d] = cnt ? c[d] / (double)cnt : 0;
+    }
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < prof->contour.count; i++) {
         lo = fmin(lo, prof->contour.uv[2 * i]);
@@ -347,15 +386,26 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             const double *X0 = T->xyz;
             const mc_lattice *L = &fit->lattice;
             const signed char *wn = fit->wheel_of_node;
-            const unsigned char *nf = fit->node_fixed;
+            const unsigned char *nf = fit->node_fixed, *nr = fit->node_rigid;
 #pragma omp parallel for schedule(static) if (T->node_count > 20000)
             for (long i = 0; i < (long)T->node_count; i++) {
-                if (wn[i] >= 0 || nf[i]) {
+                if (wn[i] >= 0 || nf[i] || nr[i]) {
                     memcpy(X + 3 * i, X0 + 3 * i, 3 * sizeof(double));
                     continue;
                 }
                 mc_lattice_eval(L, X0 + 3 * i, X + 3 * i);
             }
+            /* rigid groups: moved as wholes by the map at their centroid */
+            for (int g = 0; g < fit->rigid_groups; g++) {
+                double c1[3];
+                mc_lattice_eval(L, fit->rigid_centre[g], c1);
+                for (int d = 0; d < 3; d++)
+                    fit->rigid_move[g][d] = c1[d] - fit->rigid_centre[g][d];
+            }
+            for (size_t i = 0; i < T->node_count && fit->rigid_groups; i++)
+                if (nr[i] && !nf[i] && wn[i] < 0)
+                    for (int d = 0; d < 3; d++)
+                        X[3 * i + d] += fit->rigid_move[nr[i] - 1][d];
             /* wheels fitted before the DFFD; with too few points on its outline, a wheel
              * moves with the map at its centre */
             const mc_view *vw = &prof->view;

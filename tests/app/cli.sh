@@ -179,7 +179,8 @@ printf '{"pins": {"spoiler": [100, 200]}}' >unknown_pin.json
 expect_exit 2 "spoiler" "$M" run --template sedan --image "$PHOTO" --features unknown_pin.json -o x
 printf '{"counts": [20, 8]}' >bad_lattice.json
 expect_exit 2 "bad_lattice.json: \"counts\"" "$M" deform tmpl.k --lattice bad_lattice.json -o x.k
-expect_exit 2 "a --fixed node set does not exist" "$M" run --template sedan --image "$PHOTO" --fixed no_such_set -o x
+expect_exit 2 "a --fixed node set" "$M" run --template sedan --image "$PHOTO" --fixed no_such_set -o x
+expect_exit 2 "does not exist in the template" "$M" run --template sedan --image "$PHOTO" --rigid no_such_part -o x
 printf '{"pins": {"nose": [150, 470]}}' >pins_run.json
 check "run with a pinned nose and a fixed set" "$M" run --template sedan --image "$PHOTO" --features pins_run.json --fixed tail -o run_pinned
 check "the pin is in the report, on the contour nearest the pixel" node -e '

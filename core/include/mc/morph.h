@@ -139,6 +139,9 @@ typedef struct mc_fit_params {
     size_t pin_count;
     const char *const *fixed_sets; /* node sets that must stay put */
     size_t fixed_set_count;
+    const char *const *rigid_sets; /* node sets or parts that move as wholes (at most 16), by the map
+                                      at their centroid, their shape kept */
+    size_t rigid_set_count;
     mc_quality_limits limits;
     int check_open_arches; /* nonzero: return MC_ADJUSTED before the DFFD when no wheel of the
                               template finds a tyre in the photo (the caller fits a template
@@ -172,12 +175,15 @@ typedef struct mc_fit {
     signed char *wheel_of_node; /* wheel (index into wheel_part_id) of each node, -1 for the body */
     int64_t wheel_part_id[8];
     double wheel_centre[8][3], wheel_move[8][3];
-    double wheel_scale[8];                  /* in-plane scale of each wheel, fitted to the tyre's outline */
-    double wheel_radius[8];                 /* in the view plane, template */
-    double wheel_rms[8];                    /* what the wheel's fit leaves between its outline and CB1 */
-    int wheel_points[8];                    /* CB0 points on the wheel's lower outline */
-    double wheel_rise[8];                   /* the fit's shift of the wheel along v (up) */
-    unsigned char *node_fixed;              /* nodes of fixed sets */
+    double wheel_scale[8];     /* in-plane scale of each wheel, fitted to the tyre's outline */
+    double wheel_radius[8];    /* in the view plane, template */
+    double wheel_rms[8];       /* what the wheel's fit leaves between its outline and CB1 */
+    int wheel_points[8];       /* CB0 points on the wheel's lower outline */
+    double wheel_rise[8];      /* the fit's shift of the wheel along v (up) */
+    unsigned char *node_fixed; /* nodes of fixed sets */
+    unsigned char *node_rigid; /* 1 + the rigid group of each node, 0 for none */
+    int rigid_groups;
+    double rigid_centre[16][3], rigid_move[16][3];
     mc_quality_summary *q_before, *q_after; /* part_count + 1 each */
     int inverted;                           /* elements inverted or collapsed by the morph */
     int frames;                             /* frames fitted so far */
@@ -191,9 +197,9 @@ typedef struct mc_fit {
 void mc_fit_analyze_defaults(mc_analyze_options *o);
 
 /** Prepares the fit of a template (mesh and its profile, which must outlive the fit):
- *  copies the mesh, finds wheel parts and fixed sets, computes the quality before.
- *  MC_ERR_INVALID_ARG for a profile without features or CB0, or a fixed set that does
- *  not exist. */
+ *  copies the mesh, finds wheel parts, fixed and rigid sets, computes the quality before.
+ *  MC_ERR_INVALID_ARG for a profile without features or CB0, a fixed set that does not
+ *  exist, a rigid name that is neither a node set nor a part, or more than 16 of them. */
 mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profile *prof, const mc_fit_params *params);
 void mc_fit_free(mc_fit *fit);
 

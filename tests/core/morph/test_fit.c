@@ -357,6 +357,70 @@ static void open_arches(void **state)
     ctx_free(&o);
 }
 
+/* A part that must move as a whole (here the greenhouse) keeps every distance between
+ * its nodes; a fixed node set (the tail's nodes) stays where it was. */
+static void rigid_and_fixed_regions(void **state)
+{
+    (void)state;
+    mc_mesh m;
+    memset(&m, 0, sizeof m);
+    assert_int_equal(mc_template_sedan(NULL, &m), MC_OK);
+    mc_analyze_options o;
+    mc_fit_analyze_defaults(&o);
+    mc_template_profile prof;
+    assert_int_equal(mc_template_analyze(&m, &o, &prof), MC_OK);
+    const char *rigid[1] = {"greenhouse"}, *fixed[1] = {"tail"}, *bad[1] = {"no_such_part"};
+    mc_fit_params fp;
+    memset(&fp, 0, sizeof fp);
+    fp.rigid_sets = bad;
+    fp.rigid_set_count = 1;
+    mc_fit fit;
+    assert_int_equal(mc_fit_init(&fit, &m, &prof, &fp), MC_ERR_INVALID_ARG);
+    fp.rigid_sets = rigid;
+    fp.fixed_sets = fixed;
+    fp.fixed_set_count = 1;
+    assert_int_equal(mc_fit_init(&fit, &m, &prof, &fp), MC_OK);
+    studio p = {1280, 720, 3, 0, 8, 0, 1, 90, 0.008, 0.7, 0};
+    studio_frame f;
+    assert_true(studio_render(&p, &f));
+    mc_plane ch[3];
+    for (int k = 0; k < 3; k++)
+        ch[k] = (mc_plane){p.w, p.h, (size_t)p.w, f.rgb + (size_t)k * p.w * p.h};
+    mc_contour_result r;
+    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+    fp.align.anchor_bottom = 1;
+    mc_status st = mc_fit_frame(&fit, r.xy, r.count, &fp);
+    assert_true(st == MC_OK || st == MC_ERR_NUMERIC);
+    size_t first = SIZE_MAX, checked = 0;
+    double move = 0;
+    for (size_t i = 0; i < m.node_count; i++) {
+        if (fit.node_rigid[i] != 1 || fit.node_fixed[i])
+            continue;
+        if (first == SIZE_MAX)
+            first = i;
+        const double *a0 = m.xyz + 3 * first, *b0 = m.xyz + 3 * i, *a1 = fit.morphed.xyz + 3 * first,
+                     *b1 = fit.morphed.xyz + 3 * i;
+        double d0 = hypot(hypot(b0[0] - a0[0], b0[1] - a0[1]), b0[2] - a0[2]);
+        double d1 = hypot(hypot(b1[0] - a1[0], b1[1] - a1[1]), b1[2] - a1[2]);
+        assert_true(fabs(d1 - d0) < 1e-9);
+        move = fmax(move, hypot(b1[0] - b0[0], b1[2] - b0[2]));
+        checked++;
+    }
+    assert_true(checked > 1000);
+    assert_true(move > 1); /* it did move */
+    long ts = mc_mesh_find_set(&m, "tail");
+    for (size_t q = 0; q < m.sets[ts].count; q++) {
+        size_t i = m.sets[ts].nodes[q];
+        for (int d = 0; d < 3; d++)
+            assert_true(fit.morphed.xyz[3 * i + d] == m.xyz[3 * i + d]);
+    }
+    mc_contour_result_free(&r);
+    studio_free(&f);
+    mc_fit_free(&fit);
+    mc_template_profile_free(&prof);
+    mc_mesh_free(&m);
+}
+
 static void leaf_onto_leaves(void **state)
 {
     (void)state;
@@ -541,9 +605,13 @@ static void the_lattice_pair_is_the_fit(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(spline_through_a_circle), cmocka_unit_test(dffd_reaches_a_reachable_target),
-        cmocka_unit_test(bad_input_is_refused),    cmocka_unit_test(the_lattice_pair_is_the_fit),
-        cmocka_unit_test(sedan_onto_four_styles),  cmocka_unit_test(open_arches),
+        cmocka_unit_test(spline_through_a_circle),
+        cmocka_unit_test(dffd_reaches_a_reachable_target),
+        cmocka_unit_test(bad_input_is_refused),
+        cmocka_unit_test(the_lattice_pair_is_the_fit),
+        cmocka_unit_test(rigid_and_fixed_regions),
+        cmocka_unit_test(sedan_onto_four_styles),
+        cmocka_unit_test(open_arches),
         cmocka_unit_test(leaf_onto_leaves),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
