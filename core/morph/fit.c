@@ -354,9 +354,10 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             return MC_ADJUSTED;
         }
     }
-    /* DFFD: CB0's polygon onto CB1, fixed nodes stay. A morph that folds elements is
-     * solved again with ten times the smoothness, up to three times: a smoother map
-     * that misses the contour by more is better than a folded mesh */
+    /* DFFD: CB0's polygon onto CB1, fixed nodes stay. A morph that folds elements (or
+     * nearly: an aspect ratio twenty times the template's worst) is solved again with
+     * ten times the smoothness, up to three times: a smoother map that misses the
+     * contour by more is better than a folded mesh */
     double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 1e-3;
     fit->smooth_used = smooth0;
     double t4 = t3, t5 = t3, t6 = t3;
@@ -455,7 +456,9 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         if (st)
             break;
         const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
-        if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed)
+        /* folded, or an element stretched twenty times past the template's worst (all
+         * but folded): smoother; the last attempt stands */
+        if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect)
             break;
     }
     free(img);

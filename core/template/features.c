@@ -74,7 +74,8 @@ mc_status mc_features_find(const mc_mesh *m, const mc_view *view, const mc_polyg
         n++;
     }
     if (n > 0) {
-        qsort(out, n < cap ? n : cap, sizeof *out, by_index);
+        if (out && cap)
+            qsort(out, n < cap ? n : cap, sizeof *out, by_index);
         *count = n;
         return MC_OK;
     }
