@@ -334,7 +334,7 @@ static cJSON *lattice_ctrl(const mc_lattice *L)
     return cJSON_CreateDoubleArray(L->ctrl, 3 * L->l * L->m * L->n);
 }
 
-static int template_faces_left(const mc_template_profile *prof)
+int mc_profile_faces_left(const mc_template_profile *prof)
 {
     for (size_t f = 0; f < prof->feature_count; f++)
         if (!strcmp(prof->features[f].name, "nose") || !strcmp(prof->features[f].name, "base"))
@@ -485,7 +485,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddNumberToObject(img, "contour_points", (double)p->contour.count);
         const mc_similarity *s = &p->fit.sim;
         cJSON *al = cJSON_AddObjectToObject(root, "alignment");
-        int left = template_faces_left(prof) != s->mirrored;
+        int left = mc_profile_faces_left(prof) != s->mirrored;
         cJSON_AddStringToObject(al, "facing", left ? "left" : "right");
         cJSON_AddNumberToObject(al, "mm_per_px", s->scale * mm);
         cJSON_AddNumberToObject(al, "rotation_deg", s->rotation_deg);
@@ -572,17 +572,26 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
 
 /* ---- reading ---- */
 
+/* a JSON file of at most max bytes; *root is NULL when it does not parse */
+static mc_status read_json(const char *path, size_t max, cJSON **root, char *msg, size_t cap)
+{
+    unsigned char *data;
+    size_t len;
+    mc_status st = mc_io_read_file(path, max, &data, &len, msg, cap);
+    *root = st ? NULL : cJSON_ParseWithLength((const char *)data, len);
+    if (!st)
+        free(data);
+    return st;
+}
+
 mc_status mc_pins_read(const char *path, mc_feature_pin **out, size_t *count, char *msg, size_t cap)
 {
     *out = NULL;
     *count = 0;
-    unsigned char *data;
-    size_t len;
-    mc_status st = mc_io_read_file(path, 16u << 20, &data, &len, msg, cap);
+    cJSON *root;
+    mc_status st = read_json(path, 16u << 20, &root, msg, cap);
     if (st)
         return st;
-    cJSON *root = cJSON_ParseWithLength((const char *)data, len);
-    free(data);
     const cJSON *pins = root ? cJSON_GetObjectItemCaseSensitive(root, "pins") : NULL;
     if (!cJSON_IsObject(pins)) {
         snprintf(msg, cap, "%s: expected {\"pins\": {\"code\": [x, y], ...}}", path);
@@ -637,13 +646,10 @@ mc_status mc_lattice_pair_read(const char *path, mc_lattice *cb0, mc_lattice *cb
 {
     memset(cb0, 0, sizeof *cb0);
     memset(cb1, 0, sizeof *cb1);
-    unsigned char *data;
-    size_t len;
-    mc_status st = mc_io_read_file(path, 64u << 20, &data, &len, msg, cap);
+    cJSON *root;
+    mc_status st = read_json(path, 64u << 20, &root, msg, cap);
     if (st)
         return st;
-    cJSON *root = cJSON_ParseWithLength((const char *)data, len);
-    free(data);
     const char *bad = NULL;
     double counts[3], origin[3], size[3], axes[3][3];
     const cJSON *basis = root ? cJSON_GetObjectItemCaseSensitive(root, "basis") : NULL;

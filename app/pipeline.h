@@ -72,6 +72,10 @@ mc_status mc_pins_read(const char *path, mc_feature_pin **out, size_t *count, ch
 mc_status mc_lattice_pair_read(const char *path, mc_lattice *cb0, mc_lattice *cb1, double *unit_m, char *msg,
                                size_t cap);
 
+/** Nonzero when the template's view draws it facing left (its nose or base at negative u,
+ *  or no such code). */
+int mc_profile_faces_left(const mc_template_profile *prof);
+
 double mc_now_ms(void);
 
 #ifdef __cplusplus

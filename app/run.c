@@ -147,13 +147,9 @@ static int run_job(const char *cmd, run_args *a)
         return exit_for(st);
     }
     /* the facing asked in the photo's terms, against the template's */
-    if (a->facing_lr) {
-        int tmpl_left = 1;
-        for (size_t f = 0; f < p.prof.feature_count; f++)
-            if (!strcmp(p.prof.features[f].name, "nose") || !strcmp(p.prof.features[f].name, "base"))
-                tmpl_left = p.prof.features[f].uv[0] < 0;
-        p.opt.fit.align.facing = (a->facing_lr == 1) == tmpl_left ? MC_FACING_SAME : MC_FACING_MIRRORED;
-    }
+    if (a->facing_lr)
+        p.opt.fit.align.facing =
+            (a->facing_lr == 1) == mc_profile_faces_left(&p.prof) ? MC_FACING_SAME : MC_FACING_MIRRORED;
     if (a->o.fit.align.scale_mode == MC_SCALE_CALIB) {
         double unit_mm = (p.tmpl.mesh.frame.unit_m > 0 ? p.tmpl.mesh.frame.unit_m : 0.001) * 1000;
         p.opt.fit.align.units_per_px = a->mm_per_px / unit_mm;

@@ -277,7 +277,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         p = *params;
     const mc_template_profile *prof = fit->prof;
     const mc_mesh *T = fit->tmpl;
-    size_t F = prof->feature_count, S = prof->cb0.segment_count, NP = prof->cb0.polygon.count;
+    size_t S = prof->cb0.segment_count, NP = prof->cb0.polygon.count;
     double t0 = mc__now_ms();
     mc_align_params ap = p.align;
     if (ap.scale_mode == MC_SCALE_WHEELBASE)
@@ -466,7 +466,6 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     free(pts);
     free(duv);
     free(fx);
-    (void)F;
     fit->ms_align = t1 - t0;
     fit->ms_features = t2 - t1;
     fit->ms_cb1 = t3 - t2;

@@ -163,19 +163,27 @@ static double flat_spread(const mc_mesh *T, const mc_mesh *M)
     return worst;
 }
 
-static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
+/* renders the studio photo and finds its contour, as the pipeline would; 0 on failure */
+static int photo_contour(const studio *p, studio_frame *f, mc_contour_result *r)
 {
-    studio_frame f;
-    if (!studio_render(p, &f))
+    if (!studio_render(p, f))
         return 0;
     mc_plane ch[3];
     for (int k = 0; k < 3; k++)
-        ch[k] = (mc_plane){p->w, p->h, (size_t)p->w, f.rgb + (size_t)k * p->w * p->h};
-    mc_contour_result r;
-    if (mc_contour_find(ch, 3, NULL, NULL, NULL, &r)) {
-        studio_free(&f);
+        ch[k] = (mc_plane){p->w, p->h, (size_t)p->w, f->rgb + (size_t)k * p->w * p->h};
+    if (mc_contour_find(ch, 3, NULL, NULL, NULL, r)) {
+        studio_free(f);
         return 0;
     }
+    return 1;
+}
+
+static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
+{
+    studio_frame f;
+    mc_contour_result r;
+    if (!photo_contour(p, &f, &r))
+        return 0;
     mc_fit_params fp;
     memset(&fp, 0, sizeof fp);
     fp.align.anchor_bottom = p->style != 4;
@@ -319,12 +327,8 @@ static void open_arches(void **state)
         for (int open = 0; open < 2; open++) {
             studio p = {1280, 720, style, 0, 90u + (unsigned)style, 0, 1, 90, 0.008, 0.7, open};
             studio_frame f;
-            assert_true(studio_render(&p, &f));
-            mc_plane ch[3];
-            for (int k = 0; k < 3; k++)
-                ch[k] = (mc_plane){p.w, p.h, (size_t)p.w, f.rgb + (size_t)k * p.w * p.h};
             mc_contour_result r;
-            assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+            assert_true(photo_contour(&p, &f, &r));
             mc_fit_params fp;
             memset(&fp, 0, sizeof fp);
             fp.align.anchor_bottom = 1;
@@ -382,12 +386,8 @@ static void rigid_and_fixed_regions(void **state)
     assert_int_equal(mc_fit_init(&fit, &m, &prof, &fp), MC_OK);
     studio p = {1280, 720, 3, 0, 8, 0, 1, 90, 0.008, 0.7, 0};
     studio_frame f;
-    assert_true(studio_render(&p, &f));
-    mc_plane ch[3];
-    for (int k = 0; k < 3; k++)
-        ch[k] = (mc_plane){p.w, p.h, (size_t)p.w, f.rgb + (size_t)k * p.w * p.h};
     mc_contour_result r;
-    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+    assert_true(photo_contour(&p, &f, &r));
     fp.align.anchor_bottom = 1;
     mc_status st = mc_fit_frame(&fit, r.xy, r.count, &fp);
     assert_true(st == MC_OK || st == MC_ERR_NUMERIC);
