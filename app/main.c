@@ -208,11 +208,14 @@ static int cmd_contour(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
         printf("usage: morphcam contour IMAGE -o CONTOUR.csv [--overlay OVERLAY.png] [--background PLATE]\n"
-               "                        [--mu 0.2] [--work PX] [--sigma PX] [--debug DIR]\n\n"
+               "                        [--mu 0.2] [--work PX] [--sigma PX] [--keep-shadow] [--debug DIR]\n\n"
                "Finds the object's closed subpixel contour: the object is the image's alpha channel when it\n"
                "has one, else what differs from the background plate (an empty-studio shot) or from the\n"
                "frame border's colour; its outline starts a GVF snake on a working image (--work, longest side,\n"
                "default 640 px), and the result is polished on the full-resolution edge map.\n"
+               "A soft shadow cast on the backdrop (its colour darkened, fading in) is not the object; the\n"
+               "snake then stays within 2 working pixels of the mask's outline. --keep-shadow keeps the\n"
+               "shadow in the mask and lets the snake follow the GVF alone.\n"
                "CONTOUR.csv: header x,y, one point per pixel of arc length, input pixel coordinates (pixel\n"
                "centres at integers, x right, y down), closed (the first point is not repeated).\n"
                "--debug DIR writes, at the working resolution, edge.png (the edge map), gvf.png (the field:\n"
@@ -229,6 +232,7 @@ static int cmd_contour(int argc, char **argv)
         else if (!strcmp(a, "--overlay") && v) { overlay = v; i++; }
         else if (!strcmp(a, "--background") && v) { plate = v; i++; }
         else if (!strcmp(a, "--debug") && v) { debug = v; cp.keep_debug = 1; i++; }
+        else if (!strcmp(a, "--keep-shadow")) cp.keep_shadow = 1;
         else if (!strcmp(a, "--mu") && v) {
             if (!parse_pos(v, &cp.mu) || cp.mu > 0.25)
                 return usage_error("contour", "--mu wants a value in (0, 0.25], not '%s'", v);
@@ -379,10 +383,10 @@ static int cmd_contour(int argc, char **argv)
         ymin = fmin(ymin, r.xy[2 * i + 1]);
         ymax = fmax(ymax, r.xy[2 * i + 1]);
     }
-    printf("%s: %zu points, box %.1f x %.1f px (height/length %.4f), object %s, snake %d steps%s; "
-           "%.1f ms prepare, %.1f ms GVF (%d V-cycles), %.1f ms snake, %.1f ms polish\n",
+    printf("%s: %zu points, box %.1f x %.1f px (height/length %.4f), object %s, shadow %.1f %% of the frame left "
+           "out, snake %d steps%s; %.1f ms prepare, %.1f ms GVF (%d V-cycles), %.1f ms snake, %.1f ms polish\n",
            img, r.count, xmax - xmin, ymax - ymin, (ymax - ymin) / (xmax - xmin), r.from_alpha ? "from alpha" : "from colour",
-           r.snake.iterations, r.snake.converged ? "" : " (not converged)", r.ms_prepare, r.ms_gvf, r.gvf.cycles,
+           100 * r.shadow_frac, r.snake.iterations, r.snake.converged ? "" : " (not converged)", r.ms_prepare, r.ms_gvf, r.gvf.cycles,
            r.ms_snake, r.ms_polish);
     printf("wrote %s%s%s\n", out, overlay ? " and " : "", overlay ? overlay : "");
     mc_contour_result_free(&r);

@@ -2,7 +2,7 @@
  * vignette, shaded body with a specular band, blur, noise, JPEG) as a PNG, for the
  * bundled demo photo and the pictures in docs/.
  * usage: studio_frame STYLE(0 sedan, 1 hatchback, 2 SUV, 3 coupe, 4 leaf; a trailing 'o':
- *        open arches, no wheels) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
+ *        open arches, no wheels; a trailing 's': a soft shadow under it) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +18,7 @@ int main(int argc, char **argv)
     int w = argc > 6 ? atoi(argv[5]) : 1280, h = argc > 6 ? atoi(argv[6]) : 720;
     studio p = {w, h, atoi(argv[1]), atoi(argv[2]), (unsigned)atoi(argv[3]), 0, 1, 90, 0.008, 0.7, 0};
     p.open_arches = strchr(argv[1], 'o') != NULL;
+    p.shadow = strchr(argv[1], 's') != NULL;
     studio_frame f;
     if (!studio_render(&p, &f))
         return 1;

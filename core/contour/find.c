@@ -92,6 +92,225 @@ static float select_kth(float *a, size_t n, size_t k)
     return a[k];
 }
 
+/* The soft shadow a model casts on the floor differs from the backdrop and so lands in
+ * the mask. A shadow pixel is the backdrop's own colour darkened (brightness ratio a in
+ * [0.2, 0.95], chromatic distortion under 5 % of the backdrop's, as Horprasert et al.
+ * model shadows), and a soft shadow fades in: its gradient stays small. A grey body
+ * has the backdrop's colour too, but a sharp outline. So the shadow is what a flood
+ * from outside the mask reaches through such pixels without crossing a sharp edge
+ * (max gradient over the channels under grad_max per working pixel); it leaves the
+ * mask. wc: smoothed working channels; bm: the backdrop model. Returns the pixels
+ * removed. stack: 2 * w * h ints. */
+static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, const mc_plane *bm, double grad_max,
+                            unsigned char *cand, unsigned char *tmp, int *stack)
+{
+    const int w = wc[0].w, h = wc[0].h;
+    const float g2max = (float)(grad_max * grad_max);
+    /* pre: 1 shadow-like, 3 a shadow's colour on a sharp edge, 0 neither */
+    unsigned char *pre = (unsigned char *)(stack + (size_t)w * h);
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t i = (size_t)y * w + x;
+            cand[i] = 1; /* outside the mask counts as smooth for the erosion below */
+            pre[i] = 0;
+            if (!mask[i])
+                continue;
+            cand[i] = 0;
+            if (x == 0 || y == 0 || x == w - 1 || y == h - 1)
+                continue;
+            float ib = 0, bb = 0, g2 = 0, bv[4];
+            for (int c = 0; c < nc; c++) {
+                const float *d = wc[c].data;
+                float v = d[i], b = bm[c].data[i];
+                bv[c] = b;
+                ib += v * b;
+                bb += b * b;
+                float gx = 0.5f * (d[i + 1] - d[i - 1]), gy = 0.5f * (d[i + (size_t)w] - d[i - (size_t)w]);
+                float gg = gx * gx + gy * gy;
+                if (gg > g2)
+                    g2 = gg;
+            }
+            if (bb <= 1e-6f)
+                continue;
+            float a = ib / bb, cd = 0;
+            if (a < 0.2f || a > 0.95f)
+                continue;
+            for (int c = 0; c < nc; c++) {
+                float e = wc[c].data[i] - a * bv[c];
+                cd += e * e;
+            }
+            if (cd > 0.05f * 0.05f * bb)
+                continue;
+            pre[i] = g2 > g2max ? 3 : 1;
+            cand[i] = pre[i] == 1;
+        }
+    /* a candidate keeps two pixels from any sharp edge: where a highlight band runs
+     * into the outline, their gradients can cancel in a spot */
+    morph_square(cand, w, h, 2, 0, tmp);
+    for (size_t i = 0; i < (size_t)w * h; i++)
+        cand[i] &= mask[i];
+    /* flood from every candidate beside a pixel outside the mask (4-connected) */
+    size_t sp = 0, removed = 0;
+    for (int y = 1; y < h - 1; y++)
+        for (int x = 1; x < w - 1; x++) {
+            size_t i = (size_t)y * w + x;
+            if (cand[i] && (!mask[i - 1] || !mask[i + 1] || !mask[i - (size_t)w] || !mask[i + (size_t)w])) {
+                cand[i] = 2;
+                stack[sp++] = (int)i;
+            }
+        }
+    while (sp) {
+        int i = stack[--sp];
+        mask[i] = 0;
+        removed++;
+        const int nb[4] = {i - 1, i + 1, i - w, i + w};
+        for (int k = 0; k < 4; k++)
+            if (cand[nb[k]] == 1) {
+                cand[nb[k]] = 2;
+                stack[sp++] = nb[k];
+            }
+    }
+    /* the erosion gated the flood; what it held back beside the shadow goes too, and
+     * so does the shadow's side of a sharp edge (it blends into a dark tyre) */
+    for (int pass = 0; pass < 4; pass++) {
+        for (int y = 1; y < h - 1; y++)
+            for (int x = 1; x < w - 1; x++) {
+                size_t i = (size_t)y * w + x;
+                if (mask[i] && (pre[i] == 1 || (pre[i] == 3 && pass >= 2)) && (cand[i - 1] == 2 || cand[i + 1] == 2 || cand[i - (size_t)w] == 2 ||
+                                               cand[i + (size_t)w] == 2))
+                    pre[i] = 2;
+            }
+        for (size_t i = 0; i < (size_t)w * h; i++)
+            if (pre[i] == 2 && mask[i]) {
+                mask[i] = 0;
+                cand[i] = 2;
+                removed++;
+            }
+    }
+    return removed;
+}
+
+/* Edges deep inside the object (a hub, a highlight band, a panel line) are not its
+ * outline, but near a weak stretch of the outline (a dark tyre on its own shadow)
+ * their field can pull the snake in. With a mask that follows the outline to a few
+ * pixels, the edge map is kept to depth d0 inside it and faded out by depth d1
+ * (sd: the signed distance to the mask's outline, working pixels). */
+static void fade_interior_edges(mc_plane *f, const float *sd, double d0, double d1)
+{
+    for (int y = 0; y < f->h; y++)
+        for (int x = 0; x < f->w; x++) {
+            double dd = sd[(size_t)y * f->w + x];
+            if (dd > d0)
+                f->data[(size_t)y * f->stride + x] *= dd >= d1 ? 0.0f : (float)((d1 - dd) / (d1 - d0));
+        }
+}
+
+/* Signed chamfer (3-4) distance to the mask's outline in working pixels: positive
+ * inside, negative outside, about half a pixel at the pixels on either side of it.
+ * Computed over the mask's bounding box and a 12-pixel margin; farther out it is a
+ * flat -1000. dist: w * h ints; out: w * h floats. */
+static void signed_distance(const unsigned char *mask, int w, int h, int *dist, float *out)
+{
+    const int big = 1 << 28;
+    int x0 = w, y0 = h, x1 = -1, y1 = -1;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            if (mask[(size_t)y * w + x]) {
+                if (x < x0) x0 = x;
+                if (x > x1) x1 = x;
+                if (y < y0) y0 = y;
+                if (y > y1) y1 = y;
+            }
+    for (size_t i = 0; i < (size_t)w * h; i++)
+        out[i] = -1000.0f;
+    if (x1 < 0)
+        return;
+    x0 = x0 - 12 > 0 ? x0 - 12 : 0;
+    y0 = y0 - 12 > 0 ? y0 - 12 : 0;
+    x1 = x1 + 12 < w - 1 ? x1 + 12 : w - 1;
+    y1 = y1 + 12 < h - 1 ? y1 + 12 : h - 1;
+    /* a pixel with a 4-neighbour of the other label is at 1.5 (in thirds: the outline
+     * runs between them) */
+    for (int y = y0; y <= y1; y++)
+        for (int x = x0; x <= x1; x++) {
+            size_t i = (size_t)y * w + x;
+            unsigned char m = mask[i];
+            dist[i] = (x > x0 && mask[i - 1] != m) || (x < x1 && mask[i + 1] != m) ||
+                              (y > y0 && mask[i - (size_t)w] != m) || (y < y1 && mask[i + (size_t)w] != m)
+                          ? 2 /* ~ half a pixel in thirds */
+                          : big;
+        }
+    for (int y = y0; y <= y1; y++)
+        for (int x = x0; x <= x1; x++) {
+            size_t i = (size_t)y * w + x;
+            int d = dist[i];
+            if (x > x0 && mask[i - 1] == mask[i] && dist[i - 1] + 3 < d) d = dist[i - 1] + 3;
+            if (y > y0) {
+                size_t j = i - (size_t)w;
+                if (mask[j] == mask[i] && dist[j] + 3 < d) d = dist[j] + 3;
+                if (x > x0 && mask[j - 1] == mask[i] && dist[j - 1] + 4 < d) d = dist[j - 1] + 4;
+                if (x < x1 && mask[j + 1] == mask[i] && dist[j + 1] + 4 < d) d = dist[j + 1] + 4;
+            }
+            dist[i] = d;
+        }
+    for (int y = y1; y >= y0; y--)
+        for (int x = x1; x >= x0; x--) {
+            size_t i = (size_t)y * w + x;
+            int d = dist[i];
+            if (x < x1 && mask[i + 1] == mask[i] && dist[i + 1] + 3 < d) d = dist[i + 1] + 3;
+            if (y < y1) {
+                size_t j = i + (size_t)w;
+                if (mask[j] == mask[i] && dist[j] + 3 < d) d = dist[j] + 3;
+                if (x < x1 && mask[j + 1] == mask[i] && dist[j + 1] + 4 < d) d = dist[j + 1] + 4;
+                if (x > x0 && mask[j - 1] == mask[i] && dist[j - 1] + 4 < d) d = dist[j - 1] + 4;
+            }
+            dist[i] = d;
+            out[i] = (mask[i] ? 1.0f : -1.0f) * (d >= big ? 1000.0f : d / 3.0f);
+        }
+}
+
+/* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
+ * points on (a knot the snake or the polish tied, a pixel or two across), the points
+ * between go and the crossing takes their place. Returns the new count. */
+static size_t cut_loops(double *xy, size_t n, size_t span)
+{
+    if (n < 16)
+        return n;
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        double ax = xy[2 * i], ay = xy[2 * i + 1];
+        size_t i1 = (i + 1) % n;
+        double bx = xy[2 * i1], by = xy[2 * i1 + 1];
+        size_t cut = 0;
+        double cx = 0, cy = 0;
+        for (size_t k = 2; k <= span && i + k + 1 < n; k++) {
+            size_t j = i + k, j1 = j + 1;
+            double px = xy[2 * j], py = xy[2 * j + 1], qx = xy[2 * j1], qy = xy[2 * j1 + 1];
+            double d = (bx - ax) * (qy - py) - (by - ay) * (qx - px);
+            if (fabs(d) < 1e-12)
+                continue;
+            double t = ((px - ax) * (qy - py) - (py - ay) * (qx - px)) / d;
+            double u = ((px - ax) * (by - ay) - (py - ay) * (bx - ax)) / d;
+            if (t > 0 && t < 1 && u > 0 && u < 1) {
+                cut = j;
+                cx = ax + t * (bx - ax);
+                cy = ay + t * (by - ay);
+            }
+        }
+        xy[2 * m] = ax;
+        xy[2 * m + 1] = ay;
+        m++;
+        if (cut) {
+            xy[2 * m] = cx;
+            xy[2 * m + 1] = cy;
+            m++;
+            i = cut; /* goes on from the far segment's end point */
+        }
+    }
+    return m;
+}
+
 void mc_contour_workspace_free(mc_contour_workspace *ws)
 {
     if (!ws)
@@ -154,6 +373,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                   sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 2 * N + sizeof(float) * N * (size_t)nc +
                   sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w);
     double *poly = NULL, *res = NULL;
+    int smoothed = 0; /* the working channels carry their Gaussian already */
     if (ws->cap < need) {
         free(ws->mem);
         ws->mem = malloc(need);
@@ -263,16 +483,18 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             }
         }
         float dmax = 0;
+        /* without a plate, the model is written into the plate's planes (for the shadow) */
+#pragma omp parallel for schedule(static) reduction(max : dmax)
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) {
                 size_t i = (size_t)y * w + x;
                 double tx = (double)x / (w - 1);
                 float d2 = 0;
                 for (int c = 0; c < nc; c++) {
-                    double m = bg ? wb[c].data[i]
-                                  : (1 - tx) * row_l[(size_t)c * h + y] + tx * row_r[(size_t)c * h + y] +
-                                        colp[(size_t)c * w + x];
-                    float d = wc[c].data[i] - (float)m;
+                    if (!bg)
+                        wb[c].data[i] = (float)((1 - tx) * row_l[(size_t)c * h + y] + tx * row_r[(size_t)c * h + y] +
+                                                colp[(size_t)c * w + x]);
+                    float d = wc[c].data[i] - wb[c].data[i];
                     d2 += d * d;
                 }
                 D.data[i] = sqrtf(d2);
@@ -304,32 +526,30 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             thr = 3 * noise + 0.02f;
         for (size_t i = 0; i < n; i++)
             mask[i] = D.data[i] > thr;
+        for (int c = 0; c < nc; c++)
+            mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
+        smoothed = 1;
+        if (!p.keep_shadow) {
+            out->shadow_frac = (double)remove_shadow(mask, wc, nc, wb, 0.035, mtmp, mcopy, iscratch) / n;
+        }
     }
     size_t area = 0;
     {
         /* a highlight as bright as the backdrop can cut the body in two: when a second
          * piece is a tenth of the largest or more, close the mask (dilate, erode) first */
-        unsigned char *copy = mcopy, *tmp = mtmp;
-        memcpy(copy, mask, n);
-        size_t total = 0, largest = 0;
-        for (size_t i = 0; i < n; i++)
-            total += mask[i];
-        mc_mask_largest(copy, w, h, iscratch, &largest, NULL);
-        /* what is left after the largest piece: its own largest piece */
-        for (size_t i = 0; i < n; i++)
-            tmp[i] = mask[i] && !copy[i];
         size_t second = 0;
-        if (total > largest)
-            mc_mask_largest(tmp, w, h, iscratch, &second, NULL);
-        if (second * 10 >= largest && largest > 0) {
+        memcpy(mcopy, mask, n);
+        mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second);
+        if (second * 10 >= area && area > 0) {
             int r = (int)(0.015 * (w > h ? w : h) + 0.5);
             if (r < 2)
                 r = 2;
-            morph_square(mask, w, h, r, 1, tmp);
-            morph_square(mask, w, h, r, 0, tmp);
-        }
+            morph_square(mask, w, h, r, 1, mtmp);
+            morph_square(mask, w, h, r, 0, mtmp);
+            mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border, NULL);
+        } else
+            memcpy(mask, mcopy, n);
     }
-    mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border);
     out->area_frac = (double)area / n;
     if (out->area_frac < p.min_area_frac) {
         st = MC_ERR_NUMERIC;
@@ -346,9 +566,16 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     }
     mc_mask_trace(mask, w, h, poly, cap, &np);
     /* edge map and GVF at working resolution */
-    for (int c = 0; c < nc; c++)
-        mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
+    if (!smoothed)
+        for (int c = 0; c < nc; c++)
+            mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
     mc_edge_map(wc, nc, &f);
+    if (!p.keep_shadow) {
+        /* D now holds the signed distance to the mask's outline, for the fade and the
+         * snake's confinement */
+        signed_distance(mask, w, h, iscratch, D.data);
+        fade_interior_edges(&f, D.data, 4, 8);
+    }
     out->ms_prepare = now_ms() - t0;
     double t1 = now_ms();
     st = mc_gvf_fast(&f, p.mu, p.gvf_tol, 30, &U, &V, gs, &out->gvf);
@@ -375,6 +602,12 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     mc_snake_params sp = p.snake;
     if (sp.spacing_px <= 0)
         sp.spacing_px = 1.5;
+    if (!p.keep_shadow && !sp.confine) {
+        /* the mask follows the outline to a pixel or two wherever the object differs from
+         * its backdrop: the snake refines it within a few pixels, and is not drawn
+         * along a highlight band where the band meets the outline */
+        sp.confine = &D;
+    }
     st = mc_snake_run(&U, &V, &sp, poly, cap, &np, &out->snake);
     out->ms_snake = now_ms() - t2;
     if (st)
@@ -433,6 +666,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish(&E, res, nr, reach);
+        nr = cut_loops(res, nr, 40);
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;
             res[2 * i + 1] += ry0;

@@ -41,7 +41,8 @@ float mc_otsu_threshold(const mc_plane *p)
     return (t + 0.5f) / 255.0f;
 }
 
-mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches)
+mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches,
+                          size_t *out_second)
 {
     if (!mask || !scratch || w < 1 || h < 1)
         return MC_ERR_INVALID_ARG;
@@ -50,7 +51,7 @@ mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_
     for (size_t i = 0; i < N; i++)
         label[i] = mask[i] ? 0 : -1;
     int id = 0, best = 0;
-    size_t best_size = 0;
+    size_t best_size = 0, second_size = 0;
     for (size_t s = 0; s < N; s++) {
         if (label[s] != 0)
             continue;
@@ -75,9 +76,11 @@ mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_
                 }
         }
         if (size > best_size) {
+            second_size = best_size;
             best_size = size;
             best = id;
-        }
+        } else if (size > second_size)
+            second_size = size;
     }
     /* keep the piece, then fill what the outside cannot reach (4-connected) */
     for (size_t i = 0; i < N; i++)
@@ -131,6 +134,8 @@ mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_
         *out_area = area;
     if (out_touches)
         *out_touches = touches;
+    if (out_second)
+        *out_second = second_size;
     return MC_OK;
 }
 

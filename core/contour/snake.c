@@ -244,6 +244,9 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     if (p.force <= 0) p.force = 0.8;
     if (p.spacing_px <= 0) p.spacing_px = 2.0;
     if (p.max_iterations <= 0) p.max_iterations = 300;
+    const double confine_px = p.confine_px > 0 ? p.confine_px : 2;
+    if (p.confine && (p.confine->w != u->w || p.confine->h != u->h))
+        return MC_ERR_INVALID_ARG;
     if (p.tol_px <= 0) p.tol_px = 0.02;
     size_t n = *count;
     double *X = malloc(cap * sizeof *X), *Y = malloc(cap * sizeof *Y), *tmp = malloc(2 * cap * sizeof *tmp),
@@ -312,6 +315,19 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
                 if (m > 1) {
                     fu /= m;
                     fv /= m;
+                }
+                if (p.confine) {
+                    double sd = sample(p.confine, X[i], Y[i]);
+                    if (fabs(sd) > confine_px) {
+                        double gx = sample(p.confine, X[i] + 1, Y[i]) - sample(p.confine, X[i] - 1, Y[i]);
+                        double gy = sample(p.confine, X[i], Y[i] + 1) - sample(p.confine, X[i], Y[i] - 1);
+                        double gl = hypot(gx, gy);
+                        if (gl > 1e-9) {
+                            double sg = sd > 0 ? -1 : 1;
+                            fu = sg * gx / gl;
+                            fv = sg * gy / gl;
+                        }
+                    }
                 }
                 double fx = p.force * taper * fu, fy = p.force * taper * fv;
                 if (p.balloon != 0) {
@@ -397,7 +413,22 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
             }
         }
         mean /= 2 * ns + 1;
-        if (bk == -ns || bk == ns || !(best > 1.5 * mean) || best <= 0)
+        if (!(best > 1.5 * mean) || best <= 0)
+            continue;
+        /* the nearest strong ridge, not the strongest: a highlight band's edge a few
+         * pixels inside must not win over a weaker outline right here */
+        for (int k = 0, found = 0; k < ns && !found; k++)
+            for (int sg = -1; sg <= 1 && !found; sg += 2) {
+                int q = sg * k + ns;
+                if (q < 1 || q > 2 * ns - 1)
+                    continue;
+                if (prof[q] >= prof[q - 1] && prof[q] >= prof[q + 1] && prof[q] >= 0.5 * best &&
+                    prof[q] > 1.5 * mean) {
+                    bk = q - ns;
+                    found = 1;
+                }
+            }
+        if (bk == -ns || bk == ns)
             continue;
         double l = prof[bk + ns - 1], c = prof[bk + ns], r = prof[bk + ns + 1];
         double den = l - 2 * c + r, t = den < 0 ? 0.5 * (l - r) / den : 0;
@@ -415,7 +446,7 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
             if (ok[j])
                 w[m++] = off[j];
         }
-        if (!ok[i] || m < 3) {
+        if (m < 3) { /* a point without a ridge of its own moves with its neighbours */
             med[i] = 0;
             continue;
         }

@@ -78,8 +78,11 @@ float mc_otsu_threshold(const mc_plane *p);
 
 /** Keeps the largest 8-connected piece of a 0/1 mask and fills its holes, in place.
  *  Returns the piece's pixel count (0: empty mask) through out_area. scratch: 2 * w * h
- *  ints. Reports whether the piece touches the image border through out_touches. */
-mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches);
+ *  ints. Reports whether the piece touches the image border through out_touches, and
+ *  the size of the second largest piece (before any filling) through out_second. Each
+ *  out pointer may be NULL. */
+mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches,
+                          size_t *out_second);
 
 /** Outer boundary of a 0/1 mask (one piece, holes filled) as a closed polygon through
  *  pixel-edge midpoints... in pixel-centre coordinates (x right, y down), traced with
@@ -100,6 +103,10 @@ typedef struct mc_snake_params {
     double spacing_px;   /* [2.0] arc-length spacing kept by resampling */
     int max_iterations;  /* [300] */
     double tol_px;       /* [0.02] converged when the mean move per step stays below this */
+    const mc_plane *confine; /* optional: signed distance to a trusted outline (positive inside,
+                                field pixels); farther than confine_px from it, the snake is
+                                pushed back to it instead of following the GVF */
+    double confine_px;   /* [2] */
 } mc_snake_params;
 
 typedef struct mc_snake_result {
@@ -141,6 +148,8 @@ typedef struct mc_contour_params {
     mc_snake_params snake;
     double min_area_frac;  /* [0.005] smaller objects count as "no object" */
     double spacing_px;     /* [1.0] output spacing, input pixels */
+    int keep_shadow;       /* nonzero: a soft shadow cast on the backdrop stays in the object
+                              mask (by default it is found and left out) */
     int keep_debug;        /* nonzero: the result keeps the working-resolution edge map, GVF
                               field and object mask (for --debug pictures) */
 } mc_contour_params;
@@ -155,6 +164,7 @@ typedef struct mc_contour_result {
     mc_snake_result snake;
     mc_gvf_stats gvf;
     double area_frac;   /* object area / frame area */
+    double shadow_frac; /* soft shadow left out of the mask / working frame area */
     double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
     int debug_w, debug_h;  /* with keep_debug: working-resolution planes, owned */
     float *debug_edge, *debug_u, *debug_v, *debug_mask;

@@ -1,12 +1,12 @@
 /* Frame to contour on generated studio frames with exact ground truth (1280 x 720,
  * blur 0.7 px, noise 0.8 %, JPEG 90): the issue's floor (mean < 0.5 px, 95th
- * percentile < 1 px, max < 3 px) on clay and dark bodies of four styles for several
- * seeds, and on leaves (a green blade, plan view); grey bodies (luminance contrast only) meet the mean and 95th percentile, while
- * their sharp corners can still be cut (recorded in the issue note, not hidden here).
- * With a specular band the floor holds for clay and dark (the mask is closed when the
- * band cuts it in two).
- * Frames with a soft shadow under the body are the open part of the issue. Bad
- * frames: blank, noise only, an object touching the border, a cut-out with alpha. */
+ * percentile < 1 px, max < 3 px) on clay, grey and dark bodies of four styles for
+ * several seeds, and on leaves (a green blade, plan view), without and with a soft
+ * shadow under the body and a specular band across it. With both, a grey body whose
+ * band runs along its outline at the backdrop's own brightness meets the mean and 95th
+ * percentile but can lose that stretch of outline (recorded in the issue note, not
+ * hidden here). Bad frames: blank, noise only, an object touching the border, a
+ * cut-out with alpha. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -18,9 +18,9 @@
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
 
-static studio_score run_frame(int style, int colour, unsigned seed, int specular, int *ok)
+static studio_score run_frame(int style, int colour, unsigned seed, int shadow, int specular, int *ok)
 {
-    studio p = {1280, 720, style, colour, seed, 0, specular, 90, 0.008, 0.7, 0};
+    studio p = {1280, 720, style, colour, seed, shadow, specular, 90, 0.008, 0.7, 0};
     studio_frame f;
     studio_score sc = {1e9, 1e9, 1e9};
     *ok = studio_render(&p, &f);
@@ -37,8 +37,8 @@ static studio_score run_frame(int style, int colour, unsigned seed, int specular
         return sc;
     }
     sc = studio_compare(&f, r.xy, r.count);
-    print_message("%-9s %-4s seed %2u%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
-                  style == 4 ? "green" : colour_name[colour], seed, specular ? " specular" : "", sc.mean, sc.p95, sc.max,
+    print_message("%-9s %-4s seed %3u%s%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
+                  style == 4 ? "green" : colour_name[colour], seed, shadow ? " shadow" : "", specular ? " specular" : "", sc.mean, sc.p95, sc.max,
                   r.count);
     mc_contour_result_free(&r);
     studio_free(&f);
@@ -47,7 +47,7 @@ static studio_score run_frame(int style, int colour, unsigned seed, int specular
 
 static studio_score run(int style, int colour, unsigned seed, int *ok)
 {
-    return run_frame(style, colour, seed, 0, ok);
+    return run_frame(style, colour, seed, 0, 0, ok);
 }
 
 static void specular_band(void **state)
@@ -60,7 +60,7 @@ static void specular_band(void **state)
         for (int colour = 0; colour < 3; colour += 2)
             for (unsigned seed = 0; seed < 2; seed++) {
                 int ok;
-                studio_score sc = run_frame(style, colour, 30u + seed * 11 + (unsigned)(3 * style + colour), 1, &ok);
+                studio_score sc = run_frame(style, colour, 30u + seed * 11 + (unsigned)(3 * style + colour), 0, 1, &ok);
                 assert_true(ok);
                 assert_true(sc.mean < 0.5);
                 assert_true(sc.p95 < 1.0);
@@ -96,7 +96,7 @@ static void leaves(void **state)
     }
 }
 
-static void grey_bodies_mean_and_p95(void **state)
+static void grey_bodies(void **state)
 {
     (void)state;
     for (int style = 0; style < 4; style++) {
@@ -105,6 +105,37 @@ static void grey_bodies_mean_and_p95(void **state)
         assert_true(ok);
         assert_true(sc.mean < 0.5);
         assert_true(sc.p95 < 1.0);
+        assert_true(sc.max < 3.0);
+    }
+}
+
+static void soft_shadow(void **state)
+{
+    (void)state;
+    /* the shadow under the body, the band across it: the whole studio frame. The
+     * shadow is left out of the object mask (a darkened backdrop that fades in) */
+    for (int style = 0; style < 5; style++)
+        for (int colour = 0; colour < 3; colour++) {
+            if (style == 4 && colour)
+                continue;
+            for (unsigned seed = 0; seed < 2; seed++) {
+                int ok;
+                studio_score sc = run_frame(style, colour, 100u + 13 * seed + (unsigned)(3 * style + colour), 1, 1, &ok);
+                assert_true(ok);
+                assert_true(sc.mean < 0.5);
+                assert_true(sc.p95 < 1.0);
+                if (colour != 1)
+                    assert_true(sc.max < 3.0);
+            }
+        }
+    /* a grey body in its shadow, no band */
+    for (int style = 0; style < 4; style++) {
+        int ok;
+        studio_score sc = run_frame(style, 1, 200u + (unsigned)style, 1, 0, &ok);
+        assert_true(ok);
+        assert_true(sc.mean < 0.5);
+        assert_true(sc.p95 < 1.0);
+        assert_true(sc.max < 3.0);
     }
 }
 
@@ -164,7 +195,7 @@ static void bad_frames(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
-                                       cmocka_unit_test(grey_bodies_mean_and_p95), cmocka_unit_test(specular_band),
+                                       cmocka_unit_test(grey_bodies), cmocka_unit_test(soft_shadow), cmocka_unit_test(specular_band),
                                        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
