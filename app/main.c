@@ -208,7 +208,8 @@ static int cmd_contour(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
         printf("usage: morphcam contour IMAGE -o CONTOUR.csv [--overlay OVERLAY.png] [--background PLATE]\n"
-               "                        [--mu 0.2] [--work PX] [--sigma PX] [--keep-shadow] [--debug DIR]\n\n"
+               "                        [--mu 0.2] [--work PX] [--sigma PX] [--keep-shadow]\n"
+               "                        [--min-width PX] [--debug DIR]\n\n"
                "Finds the object's closed subpixel contour: the object is the image's alpha channel when it\n"
                "has one, else what differs from the background plate (an empty-studio shot) or from the\n"
                "frame border's colour; its outline starts a GVF snake on a working image (--work, longest side,\n"
@@ -216,6 +217,9 @@ static int cmd_contour(int argc, char **argv)
                "A soft shadow cast on the backdrop (its colour darkened, fading in) is not the object; the\n"
                "snake then stays within 2 working pixels of the mask's outline. --keep-shadow keeps the\n"
                "shadow in the mask and lets the snake follow the GVF alone.\n"
+               "--min-width PX cuts off protrusions narrower than PX input pixels (an antenna, a mirror\n"
+               "stalk: not part of a body profile). The default 0 keeps them, down to what the working\n"
+               "resolution resolves (about 2 working pixels).\n"
                "CONTOUR.csv: header x,y, one point per pixel of arc length, input pixel coordinates (pixel\n"
                "centres at integers, x right, y down), closed (the first point is not repeated).\n"
                "--debug DIR writes, at the working resolution, edge.png (the edge map), gvf.png (the field:\n"
@@ -233,6 +237,11 @@ static int cmd_contour(int argc, char **argv)
         else if (!strcmp(a, "--background") && v) { plate = v; i++; }
         else if (!strcmp(a, "--debug") && v) { debug = v; cp.keep_debug = 1; i++; }
         else if (!strcmp(a, "--keep-shadow")) cp.keep_shadow = 1;
+        else if (!strcmp(a, "--min-width") && v) {
+            if (!parse_pos(v, &cp.min_width_px))
+                return usage_error("contour", "--min-width wants a width in pixels, not '%s'", v);
+            i++;
+        }
         else if (!strcmp(a, "--mu") && v) {
             if (!parse_pos(v, &cp.mu) || cp.mu > 0.25)
                 return usage_error("contour", "--mu wants a value in (0, 0.25], not '%s'", v);

@@ -39,7 +39,9 @@ static const char *run_help =
     "  --rigid NAME            a node set or part that moves as a whole, its shape kept (repeatable)\n"
     "  --open-arches           built-in sedan without wheels (a clay body buck)\n"
     "  --nodes N               node target of a built-in template\n"
-    "  --mu M                  GVF regularisation of the contour (noisier images: larger)\n";
+    "  --mu M                  GVF regularisation of the contour (noisier images: larger)\n"
+    "  --min-width PX          cut protrusions narrower than PX image pixels (an antenna) off the contour\n"
+    "  --keep-shadow           keep a soft shadow on the backdrop in the object\n";
 
 typedef struct run_args {
     const char *tmpl, *image, *dir, *pins;
@@ -112,6 +114,12 @@ static int parse_run(int argc, char **argv, run_args *a, const char *cmd)
             if (!parse_pos(v, &a->o.contour.mu) || a->o.contour.mu > 0.25)
                 return usage_error(cmd, "--mu wants a value in (0, 0.25], not '%s'", v);
             i++;
+        } else if (!strcmp(k, "--min-width") && v) {
+            if (!parse_pos(v, &a->o.contour.min_width_px))
+                return usage_error(cmd, "--min-width wants a width in pixels, not '%s'", v);
+            i++;
+        } else if (!strcmp(k, "--keep-shadow")) {
+            a->o.contour.keep_shadow = 1;
         } else {
             return usage_error(cmd, "unknown or incomplete option '%s'", k);
         }

@@ -404,11 +404,14 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     }
     /* object mask */
     if (alpha) {
+        /* an alpha channel that is opaque all over (a photo saved as RGBA) is no cut-out */
         mc_plane_resize(alpha, &D);
+        size_t opaque = 0;
         for (size_t i = 0; i < n; i++)
-            mask[i] = D.data[i] > 0.5f;
-        out->from_alpha = 1;
-    } else {
+            opaque += mask[i] = D.data[i] > 0.5f;
+        out->from_alpha = opaque < n - n / 200;
+    }
+    if (!out->from_alpha) {
         /* the backdrop without a plate. Studio backdrops change mostly from row to row
          * (wall, horizon, floor, a vertical gradient): each row's backdrop is the line
          * between the median colours of its left and right margins, plus an x profile
@@ -533,6 +536,22 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             out->shadow_frac = (double)remove_shadow(mask, wc, nc, wb, 0.035, mtmp, mcopy, iscratch) / n;
         }
     }
+    int opened = 0; /* D marks (1) where the opening cut, and 2 px around, for the edge map */
+    if (p.min_width_px > 0) {
+        /* an opening (erode, dilate) cuts off what is narrower than the width */
+        int r = (int)floor(0.5 * p.min_width_px * scale + 0.5);
+        if (r >= 1) {
+            memcpy(mcopy, mask, n);
+            morph_square(mask, w, h, r, 0, mtmp);
+            morph_square(mask, w, h, r, 1, mtmp);
+            for (size_t i = 0; i < n; i++)
+                mcopy[i] = mcopy[i] && !mask[i];
+            morph_square(mcopy, w, h, 2, 1, mtmp);
+            for (size_t i = 0; i < n; i++)
+                D.data[i] = mcopy[i];
+            opened = 1;
+        }
+    }
     size_t area = 0;
     {
         /* a highlight as bright as the backdrop can cut the body in two: when a second
@@ -570,6 +589,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
     mc_edge_map(wc, nc, &f);
+    if (opened) /* the protrusion's edges are not the outline's */
+        for (size_t i = 0; i < n; i++)
+            if (D.data[i] > 0.5f)
+                f.data[i] = 0;
     if (!p.keep_shadow) {
         /* D now holds the signed distance to the mask's outline, for the fade and the
          * snake's confinement */

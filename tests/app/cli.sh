@@ -115,6 +115,8 @@ check "nothing written for a blank frame" [ ! -e blank.csv ]
 head -c 2000 /dev/urandom >noise.png
 expect_exit 2 "noise.png" "$M" contour noise.png -o n.csv
 expect_exit 2 "not a Portable Float Map" "$M" gvf --edge noise.png -o x.pfm
+expect_exit 2 "--min-width wants a width" "$M" contour "$SAMPLE" -o w.csv --min-width wide
+check "contour --min-width --keep-shadow" "$M" contour "$SAMPLE" -o mw.csv --min-width 12 --keep-shadow
 
 # fit and morph: the whole run on the bundled studio photo (a generated coupe), the
 # demo, the morphed deck against the template's (only coordinates may differ), deform

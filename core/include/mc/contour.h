@@ -148,6 +148,9 @@ typedef struct mc_contour_params {
     mc_snake_params snake;
     double min_area_frac;  /* [0.005] smaller objects count as "no object" */
     double spacing_px;     /* [1.0] output spacing, input pixels */
+    double min_width_px;   /* [0] protrusions of the object narrower than this (input pixels),
+                              such as an antenna or a mirror stalk, are opened off the mask and
+                              so off the contour; 0 keeps what the working resolution resolves */
     int keep_shadow;       /* nonzero: a soft shadow cast on the backdrop stays in the object
                               mask (by default it is found and left out) */
     int keep_debug;        /* nonzero: the result keeps the working-resolution edge map, GVF

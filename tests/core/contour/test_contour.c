@@ -139,6 +139,47 @@ static void soft_shadow(void **state)
     }
 }
 
+static void antenna(void **state)
+{
+    (void)state;
+    /* a thin dark antenna on the roof (6 x 70 px) is in the contour by default, and
+     * off it with a minimum width: the body profile then meets the floor */
+    studio p = {1280, 720, 0, 0, 61, 1, 1, 90, 0.008, 0.7, 0};
+    studio_frame f;
+    assert_true(studio_render(&p, &f));
+    double top = 1e9, ax = 0;
+    for (size_t i = 0; i < f.truth_n; i++)
+        if (f.truth[2 * i + 1] < top) {
+            top = f.truth[2 * i + 1];
+            ax = f.truth[2 * i];
+        }
+    for (int y = (int)top - 70; y < (int)top - 1; y++) /* standing on the roof */
+        for (int x = (int)ax - 3; x < (int)ax + 3; x++)
+            for (int k = 0; k < 3; k++)
+                f.rgb[(size_t)k * 1280 * 720 + (size_t)y * 1280 + x] = 0.12f;
+    mc_plane ch[3];
+    for (int k = 0; k < 3; k++)
+        ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+    mc_contour_params cp;
+    memset(&cp, 0, sizeof cp);
+    for (int pass = 0; pass < 2; pass++) {
+        cp.min_width_px = pass ? 16 : 0;
+        mc_contour_result r;
+        assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, &cp, &r), MC_OK);
+        studio_score sc = studio_compare(&f, r.xy, r.count);
+        print_message("antenna, min width %g px: mean %.3f px, p95 %.3f px, max %.3f px\n", cp.min_width_px, sc.mean,
+                      sc.p95, sc.max);
+        if (pass) {
+            assert_true(sc.mean < 0.5);
+            assert_true(sc.p95 < 1.0);
+            assert_true(sc.max < 3.0);
+        } else
+            assert_true(sc.max > 50); /* the antenna's tip, 70 px up */
+        mc_contour_result_free(&r);
+    }
+    studio_free(&f);
+}
+
 static void bad_frames(void **state)
 {
     (void)state;
@@ -195,7 +236,7 @@ static void bad_frames(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
-                                       cmocka_unit_test(grey_bodies), cmocka_unit_test(soft_shadow), cmocka_unit_test(specular_band),
+                                       cmocka_unit_test(grey_bodies), cmocka_unit_test(soft_shadow), cmocka_unit_test(antenna), cmocka_unit_test(specular_band),
                                        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
