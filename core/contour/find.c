@@ -150,27 +150,51 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
     morph_square(cand, w, h, 2, 0, tmp);
     for (size_t i = 0; i < (size_t)w * h; i++)
         cand[i] &= mask[i];
-    /* flood from every candidate beside a pixel outside the mask (4-connected) */
-    size_t sp = 0, removed = 0;
+    /* flood from every candidate beside a pixel outside the mask (4-connected), one
+     * piece at a time (a queue, so each piece's pixels stay listed): a piece is a
+     * shadow only if it is smaller than a quarter of the object and lies in its lower
+     * part (a shadow falls on the floor; a pale body panel that matches a darkened
+     * backdrop is neither), or if it is small (under 2 % of the object: a plan view's
+     * shadow peeking out beside a leaf) */
+    size_t area = 0, removed = 0, tail = 0;
+    int ytop = h, ybot = -1;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            if (mask[(size_t)y * w + x]) {
+                area++;
+                if (y < ytop) ytop = y;
+                ybot = y;
+            }
     for (int y = 1; y < h - 1; y++)
         for (int x = 1; x < w - 1; x++) {
-            size_t i = (size_t)y * w + x;
-            if (cand[i] && (!mask[i - 1] || !mask[i + 1] || !mask[i - (size_t)w] || !mask[i + (size_t)w])) {
-                cand[i] = 2;
-                stack[sp++] = (int)i;
+            size_t s0 = (size_t)y * w + x;
+            if (cand[s0] != 1 || (mask[s0 - 1] && mask[s0 + 1] && mask[s0 - (size_t)w] && mask[s0 + (size_t)w]))
+                continue;
+            size_t head = tail, start = tail;
+            stack[tail++] = (int)s0;
+            cand[s0] = 2;
+            double ysum = 0;
+            while (head < tail) {
+                int i = stack[head++];
+                ysum += i / w;
+                const int nb[4] = {i - 1, i + 1, i - w, i + w};
+                for (int k = 0; k < 4; k++)
+                    if (cand[nb[k]] == 1) {
+                        cand[nb[k]] = 2;
+                        stack[tail++] = nb[k];
+                    }
+            }
+            size_t pa = tail - start;
+            double yc = (ysum / pa - ytop) / (ybot - ytop + 1);
+            int shadow = pa * 50 < area || (pa * 4 < area && yc > 0.5);
+            for (size_t q = start; q < tail; q++) {
+                if (shadow) {
+                    mask[stack[q]] = 0;
+                    removed++;
+                } else
+                    cand[stack[q]] = 3; /* visited, kept */
             }
         }
-    while (sp) {
-        int i = stack[--sp];
-        mask[i] = 0;
-        removed++;
-        const int nb[4] = {i - 1, i + 1, i - w, i + w};
-        for (int k = 0; k < 4; k++)
-            if (cand[nb[k]] == 1) {
-                cand[nb[k]] = 2;
-                stack[sp++] = nb[k];
-            }
-    }
     /* the erosion gated the flood; what it held back beside the shadow goes too, and
      * so does the shadow's side of a sharp edge (it blends into a dark tyre) */
     for (int pass = 0; pass < 4; pass++) {
@@ -373,7 +397,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                   sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 2 * N + sizeof(float) * N * (size_t)nc +
                   sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w);
     double *poly = NULL, *res = NULL;
-    int smoothed = 0; /* the working channels carry their Gaussian already */
+    int smoothed = 0;   /* the working channels carry their Gaussian already */
+    int mask_close = 1; /* the mask follows the outline to a pixel or two (alpha, studio) */
     if (ws->cap < need) {
         free(ws->mem);
         ws->mem = malloc(need);
@@ -532,7 +557,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
         smoothed = 1;
-        if (!p.keep_shadow) {
+        /* a backdrop that the model fits to a few percent (a studio's, not a rock wall
+         * or a street) gives a mask that follows the outline closely */
+        mask_close = noise < 0.03f;
+        if (!p.keep_shadow && mask_close) {
             out->shadow_frac = (double)remove_shadow(mask, wc, nc, wb, 0.035, mtmp, mcopy, iscratch) / n;
         }
     }
@@ -593,7 +621,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (size_t i = 0; i < n; i++)
             if (D.data[i] > 0.5f)
                 f.data[i] = 0;
-    if (!p.keep_shadow) {
+    if (!p.keep_shadow && mask_close) {
         /* D now holds the signed distance to the mask's outline, for the fade and the
          * snake's confinement */
         signed_distance(mask, w, h, iscratch, D.data);
@@ -625,7 +653,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     mc_snake_params sp = p.snake;
     if (sp.spacing_px <= 0)
         sp.spacing_px = 1.5;
-    if (!p.keep_shadow && !sp.confine) {
+    if (!p.keep_shadow && mask_close && !sp.confine) {
         /* the mask follows the outline to a pixel or two wherever the object differs from
          * its backdrop: the snake refines it within a few pixels, and is not drawn
          * along a highlight band where the band meets the outline */

@@ -115,6 +115,25 @@ check "nothing written for a blank frame" [ ! -e blank.csv ]
 head -c 2000 /dev/urandom >noise.png
 expect_exit 2 "noise.png" "$M" contour noise.png -o n.csv
 expect_exit 2 "not a Portable Float Map" "$M" gvf --edge noise.png -o x.pfm
+# real studio photographs (white or light backdrops, a soft shadow under the car): the
+# contour's height/length ratio against the manifest's true sizes, within 5 %, and a
+# run on one of them that exports (not folded)
+if [ -d "$DATA/car_photos" ]; then
+  for c in "pk_2026_Rivian_R1S.png 5100 1963" "pk_Tesla_Model_YL.jpg 4976 1669" "pk_2026_Honda_CR-V.jpg 4694 1689"; do
+    set -- $c
+    check "contour of the real photo $1" "$M" contour "$DATA/car_photos/$1" -o real.csv
+    check "$1: height/length within 5 % of the true $3/$2" node -e '
+      const p = require("fs").readFileSync("real.csv", "utf8").trim().split("\n").slice(1).map(l => l.split(",").map(Number));
+      const xs = p.map(q => q[0]), ys = p.map(q => q[1]);
+      const r = (Math.max(...ys) - Math.min(...ys)) / (Math.max(...xs) - Math.min(...xs)), t = Number(process.argv[2]) / Number(process.argv[1]);
+      console.log(process.argv[3] + ": height/length " + r.toFixed(4) + ", true " + t.toFixed(4));
+      if (Math.abs(r / t - 1) > 0.05) process.exit(1);' "$2" "$3" "$1"
+  done
+  check "run on the real Rivian photo exports a morph" "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Rivian_R1S.png" -o run_rivian
+  validate run_rivian/model.glb
+else
+  echo "skip real photos: $DATA/car_photos not found"
+fi
 expect_exit 2 "--min-width wants a width" "$M" contour "$SAMPLE" -o w.csv --min-width wide
 check "contour --min-width --keep-shadow" "$M" contour "$SAMPLE" -o mw.csv --min-width 12 --keep-shadow
 
