@@ -483,6 +483,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddBoolToObject(img, "object_from_alpha", p->contour.from_alpha);
         cJSON_AddBoolToObject(img, "object_touches_border", p->contour.touches_border);
         cJSON_AddNumberToObject(img, "contour_points", (double)p->contour.count);
+        cJSON_AddNumberToObject(img, "shadow_left_out_frac", p->contour.shadow_frac);
         const mc_similarity *s = &p->fit.sim;
         cJSON *al = cJSON_AddObjectToObject(root, "alignment");
         int left = mc_profile_faces_left(prof) != s->mirrored;
