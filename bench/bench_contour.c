@@ -106,9 +106,22 @@ int main(int argc, char **argv)
         double t0 = now();
         mc_gvf_fast(&fp, 0.2, 5e-5, 30, &u, &v, gs, &gst);
         double tg = now() - t0;
-        /* a V(2,2) cycle is about 7 fine-grid sweeps' worth of work (4 smoothing, 2
-         * residuals, 1 prolongation; 4/3 for the coarser levels) */
-        double ns_sweep = tg / (gst.cycles * 7.0 * 4.0 / 3.0) / n * 1e9;
+        (void)tg;
+        /* one smoother sweep (u and v, the fine grid), timed on its own: 60 sweeps less
+         * none, best of 3 */
+        double ns_sweep = 1e30;
+        for (int rep = 0; rep < 3; rep++) {
+            double tj[2];
+            for (int k = 0; k < 2; k++) {
+                mc_plane_resize(&ch[0], &fp);
+                double t1 = now();
+                mc_gvf_jacobi(&fp, 0.2, k ? 60 : 0, &u, &v, gs);
+                tj[k] = now() - t1;
+            }
+            double ns = (tj[1] - tj[0]) / 60 / n * 1e9;
+            if (ns < ns_sweep)
+                ns_sweep = ns;
+        }
         int done = 0;
         t0 = now();
         mc_gvf_reference(&tmpf, 0.2, 50, 0, &u, &v, &done);

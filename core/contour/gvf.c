@@ -209,16 +209,35 @@ static double residual(level *L, int want_max)
         const float *b = L->b + o, *ru = L->ru + o, *rv = L->rv + o, *id = L->id + o;
         float *eu = L->eu + o, *ev = L->ev + o;
         float rowmax = 0;
-        for (int x = 0; x < w; x++) {
-            int xm = x > 0 ? x - 1 : mir(-1, w), xp = x + 1 < w ? x + 1 : mir(w, w);
+        /* the two border columns with their mirrored neighbours, then the interior as
+         * one straight loop the compiler vectorises (the max as a simd reduction) */
+        for (int e = 0; e < 2; e++) {
+            int x = e ? w - 1 : 0, xm = x > 0 ? x - 1 : mir(-1, w), xp = x + 1 < w ? x + 1 : mir(w, w);
             float d = b[x] + 4 * mu;
             float a = ru[x] - d * u[x] + mu * (u[xm] + u[xp] + un[x] + us[x]);
             float c = rv[x] - d * v[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x]);
             eu[x] = a;
             ev[x] = c;
-            float q = (fabsf(a) > fabsf(c) ? fabsf(a) : fabsf(c)) * id[x];
+            float q = fmaxf(fabsf(a), fabsf(c)) * id[x];
             rowmax = q > rowmax ? q : rowmax;
         }
+        if (want_max) {
+#pragma omp simd reduction(max : rowmax)
+            for (int x = 1; x < w - 1; x++) {
+                float d = b[x] + 4 * mu;
+                float a = ru[x] - d * u[x] + mu * (u[x - 1] + u[x + 1] + un[x] + us[x]);
+                float c = rv[x] - d * v[x] + mu * (v[x - 1] + v[x + 1] + vn[x] + vs[x]);
+                eu[x] = a;
+                ev[x] = c;
+                float q = fmaxf(fabsf(a), fabsf(c)) * id[x];
+                rowmax = rowmax > q ? rowmax : q;
+            }
+        } else
+            for (int x = 1; x < w - 1; x++) {
+                float d = b[x] + 4 * mu;
+                eu[x] = ru[x] - d * u[x] + mu * (u[x - 1] + u[x + 1] + un[x] + us[x]);
+                ev[x] = rv[x] - d * v[x] + mu * (v[x - 1] + v[x + 1] + vn[x] + vs[x]);
+            }
         if (want_max && rowmax > worst)
             worst = rowmax;
     }
@@ -297,6 +316,47 @@ static void vcycle(level *Ls, int l, int nl)
     smooth(L, 2);
 }
 
+/* fine level: b = |grad f|^2, right-hand sides b f_x, b f_y; start from (f_x, f_y) */
+static void fine_setup(const mc_plane *f, level *L0)
+{
+    const int w = f->w, h = f->h;
+#pragma omp parallel for schedule(static) if ((size_t)w * h > 60000)
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const float *r = f->data + (size_t)y * f->stride;
+            float gx = 0.5f * (r[mir(x + 1, w)] - r[mir(x - 1, w)]);
+            float gy = 0.5f * (f->data[(size_t)mir(y + 1, h) * f->stride + x] - f->data[(size_t)mir(y - 1, h) * f->stride + x]);
+            size_t k = (size_t)y * w + x;
+            float b = gx * gx + gy * gy;
+            L0->b[k] = b;
+            L0->ru[k] = b * gx;
+            L0->rv[k] = b * gy;
+            L0->u[k] = gx;
+            L0->v[k] = gy;
+        }
+}
+
+mc_status mc_gvf_jacobi(mc_plane *f, double mu, int sweeps, mc_plane *u, mc_plane *v, float *scratch)
+{
+    if (!f || !u || !v || !scratch || !f->data || f->w < 2 || f->h < 2 || u->w != f->w || u->h != f->h ||
+        v->w != f->w || v->h != f->h || !(mu > 0) || sweeps < 0)
+        return MC_ERR_INVALID_ARG;
+    mc_plane_normalize(f);
+    const int w = f->w, h = f->h;
+    size_t pf = plane_floats(w, h);
+    level L = {w, h, mu, scratch, scratch + pf, scratch + 2 * pf, scratch + 3 * pf, scratch + 4 * pf,
+               scratch + 5 * pf, scratch + 6 * pf, scratch + 7 * pf, NULL, NULL, NULL};
+    fine_setup(f, &L);
+    for (size_t k = 0; k < (size_t)w * h; k++)
+        L.id[k] = 1.0f / (L.b[k] + 4 * (float)mu);
+    smooth_jacobi(&L, sweeps);
+    for (int y = 0; y < h; y++) {
+        memcpy(u->data + (size_t)y * u->stride, L.u + (size_t)y * w, sizeof(float) * (size_t)w);
+        memcpy(v->data + (size_t)y * v->stride, L.v + (size_t)y * w, sizeof(float) * (size_t)w);
+    }
+    return MC_OK;
+}
+
 mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_plane *u, mc_plane *v, float *scratch,
                       mc_gvf_stats *stats)
 {
@@ -338,22 +398,9 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
         lh = (lh + 1) / 2;
         lmu /= 4; /* the unscaled stencil on a grid twice as coarse */
     }
-    /* fine level: b = |grad f|^2, right-hand sides b f_x, b f_y; start from (f_x, f_y) */
     level *L0 = &Ls[0];
     const int w = f->w, h = f->h;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            const float *r = f->data + (size_t)y * f->stride;
-            float gx = 0.5f * (r[mir(x + 1, w)] - r[mir(x - 1, w)]);
-            float gy = 0.5f * (f->data[(size_t)mir(y + 1, h) * f->stride + x] - f->data[(size_t)mir(y - 1, h) * f->stride + x]);
-            size_t k = (size_t)y * w + x;
-            float b = gx * gx + gy * gy;
-            L0->b[k] = b;
-            L0->ru[k] = b * gx;
-            L0->rv[k] = b * gy;
-            L0->u[k] = gx;
-            L0->v[k] = gy;
-        }
+    fine_setup(f, L0);
     for (int l = 1; l < nl; l++)
         restrict_to(Ls[l - 1].b, Ls[l - 1].w, Ls[l - 1].h, Ls[l].b, Ls[l].w, Ls[l].h);
     for (int l = 0; l < nl; l++) {

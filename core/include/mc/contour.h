@@ -71,6 +71,12 @@ size_t mc_gvf_scratch_size(int w, int h);
 mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_plane *u, mc_plane *v, float *scratch,
                       mc_gvf_stats *stats);
 
+/** The fast solver's smoother on its own: `sweeps` weighted-Jacobi sweeps (omega 0.8)
+ *  of the same system, from (f_x, f_y), on the fine grid only. It converges slowly; it
+ *  is there to measure what one sweep costs (bench/bench_contour). f is normalised in
+ *  place. scratch: mc_gvf_scratch_size floats. */
+mc_status mc_gvf_jacobi(mc_plane *f, double mu, int sweeps, mc_plane *u, mc_plane *v, float *scratch);
+
 /* ---- object mask and initial contour ---- */
 
 /** Otsu's threshold of values in [0, 1] (256 bins); NAN-free input. */
