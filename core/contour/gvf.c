@@ -5,6 +5,7 @@
 #include "mc/contour.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -193,6 +194,15 @@ static void smooth_gs(level *L, int sweeps)
         }
 }
 
+/* one row's interior residual, r - (b + 4 mu) u + mu (sum of the 4 neighbours), with
+ * restrict pointers so that it vectorises */
+static void residual_row(const float *restrict u, const float *restrict un, const float *restrict us,
+                         const float *restrict b, const float *restrict r, float *restrict e, int w, float mu)
+{
+    for (int x = 1; x < w - 1; x++)
+        e[x] = r[x] - (b[x] + 4 * mu) * u[x] + mu * (u[x - 1] + u[x + 1] + un[x] + us[x]);
+}
+
 /* residuals into eu, ev; with want_max, returns max |r| / diagonal (the change one
  * Jacobi sweep would make), else 0 */
 static double residual(level *L, int want_max)
@@ -210,7 +220,7 @@ static double residual(level *L, int want_max)
         float *eu = L->eu + o, *ev = L->ev + o;
         float rowmax = 0;
         /* the two border columns with their mirrored neighbours, then the interior as
-         * one straight loop the compiler vectorises (the max as a simd reduction) */
+         * one straight loop the compiler vectorises */
         for (int e = 0; e < 2; e++) {
             int x = e ? w - 1 : 0, xm = x > 0 ? x - 1 : mir(-1, w), xp = x + 1 < w ? x + 1 : mir(w, w);
             float d = b[x] + 4 * mu;
@@ -221,23 +231,24 @@ static double residual(level *L, int want_max)
             float q = fmaxf(fabsf(a), fabsf(c)) * id[x];
             rowmax = q > rowmax ? q : rowmax;
         }
+        residual_row(u, un, us, b, ru, eu, w, mu);
+        residual_row(v, vn, vs, b, rv, ev, w, mu);
         if (want_max) {
-#pragma omp simd reduction(max : rowmax)
+            /* the largest |r| / diagonal of the row: non-negative floats order as their
+             * bit patterns do, and an integer max vectorises where a float one would not */
+            int32_t best = 0;
             for (int x = 1; x < w - 1; x++) {
-                float d = b[x] + 4 * mu;
-                float a = ru[x] - d * u[x] + mu * (u[x - 1] + u[x + 1] + un[x] + us[x]);
-                float c = rv[x] - d * v[x] + mu * (v[x - 1] + v[x + 1] + vn[x] + vs[x]);
-                eu[x] = a;
-                ev[x] = c;
-                float q = fmaxf(fabsf(a), fabsf(c)) * id[x];
-                rowmax = rowmax > q ? rowmax : q;
+                float qa = fabsf(eu[x]) * id[x], qc = fabsf(ev[x]) * id[x];
+                int32_t ia, ic;
+                memcpy(&ia, &qa, sizeof ia);
+                memcpy(&ic, &qc, sizeof ic);
+                int32_t m = ia > ic ? ia : ic;
+                best = m > best ? m : best;
             }
-        } else
-            for (int x = 1; x < w - 1; x++) {
-                float d = b[x] + 4 * mu;
-                eu[x] = ru[x] - d * u[x] + mu * (u[x - 1] + u[x + 1] + un[x] + us[x]);
-                ev[x] = rv[x] - d * v[x] + mu * (v[x - 1] + v[x + 1] + vn[x] + vs[x]);
-            }
+            float fb;
+            memcpy(&fb, &best, sizeof fb);
+            rowmax = fb > rowmax ? fb : rowmax;
+        }
         if (want_max && rowmax > worst)
             worst = rowmax;
     }
@@ -248,20 +259,23 @@ static double residual(level *L, int want_max)
 static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw, int ch)
 {
 #pragma omp parallel for schedule(static) if ((size_t)cw * ch > 60000)
-    for (int Y = 0; Y < ch; Y++)
-        for (int X = 0; X < cw; X++) {
-            float s = 0;
-            int n = 0;
-            for (int dy = 0; dy < 2; dy++)
-                for (int dx = 0; dx < 2; dx++) {
-                    int x = 2 * X + dx, y = 2 * Y + dy;
-                    if (x < fw && y < fh) {
-                        s += fine[(size_t)y * fw + x];
-                        n++;
-                    }
-                }
-            coarse[(size_t)Y * cw + X] = s / n;
+    for (int Y = 0; Y < ch; Y++) {
+        const float *r0 = fine + (size_t)(2 * Y) * fw;
+        float *out = coarse + (size_t)Y * cw;
+        int full = fw / 2; /* coarse cells with two fine columns */
+        if (2 * Y + 1 < fh) {
+            const float *r1 = r0 + fw;
+            for (int X = 0; X < full; X++)
+                out[X] = (r0[2 * X] + r0[2 * X + 1] + r1[2 * X] + r1[2 * X + 1]) / 4;
+            if (full < cw)
+                out[full] = (r0[2 * full] + r1[2 * full]) / 2;
+        } else {
+            for (int X = 0; X < full; X++)
+                out[X] = (r0[2 * X] + r0[2 * X + 1]) / 2;
+            if (full < cw)
+                out[full] = r0[2 * full];
         }
+    }
 }
 
 /* bilinear interpolation of a cell-centred coarse plane, added to the fine one: fine
@@ -288,7 +302,18 @@ static void prolong_add(const level *L, const float *coarse, int cw, int ch, flo
         int ya = lo < 0 ? 0 : lo >= ch ? ch - 1 : lo, yb = lo + 1 >= ch ? ch - 1 : lo + 1 < 0 ? 0 : lo + 1;
         const float *ra = coarse + (size_t)ya * cw, *rb = coarse + (size_t)yb * cw;
         float *out = fine + (size_t)y * fw;
+        /* the inner columns in pairs (2X takes X-1 and X, 2X+1 takes X and X+1: the
+         * tables' values there), as a plain loop; the border columns by the tables */
+        int inner_end = cw >= 3 ? 2 * (cw - 1) : 0;
+        for (int X = 1; X < cw - 1; X++) {
+            float a0 = ra[X - 1] + 0.75f * (ra[X] - ra[X - 1]), b0 = rb[X - 1] + 0.75f * (rb[X] - rb[X - 1]);
+            float a1 = ra[X] + 0.25f * (ra[X + 1] - ra[X]), b1 = rb[X] + 0.25f * (rb[X + 1] - rb[X]);
+            out[2 * X] += a0 + ty * (b0 - a0);
+            out[2 * X + 1] += a1 + ty * (b1 - a1);
+        }
         for (int x = 0; x < fw; x++) {
+            if (x == 2 && inner_end)
+                x = inner_end;
             float a = ra[xa[x]] + tx[x] * (ra[xb[x]] - ra[xa[x]]);
             float b = rb[xa[x]] + tx[x] * (rb[xb[x]] - rb[xa[x]]);
             out[x] += a + ty * (b - a);
