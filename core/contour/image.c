@@ -14,6 +14,23 @@ mc_status mc_plane_resize(const mc_plane *s, mc_plane *d)
     if (!s || !d || s->w < 1 || s->h < 1 || d->w < 1 || d->h < 1 || !s->data || !d->data)
         return MC_ERR_INVALID_ARG;
     double sx = (double)s->w / d->w, sy = (double)s->h / d->h;
+    /* the columns' source pair and weight are the same on every row: a table */
+    int *xt = malloc(2 * sizeof(int) * (size_t)d->w);
+    float *wt = malloc(sizeof(float) * (size_t)d->w);
+    if (!xt || !wt) {
+        free(xt);
+        free(wt);
+        return MC_ERR_NOMEM;
+    }
+    for (int x = 0; x < d->w; x++) {
+        double fx = (x + 0.5) * sx - 0.5;
+        if (fx < 0) fx = 0;
+        int x0 = (int)fx;
+        if (x0 > s->w - 1) x0 = s->w - 1;
+        xt[2 * x] = x0;
+        xt[2 * x + 1] = x0 + 1 < s->w ? x0 + 1 : s->w - 1;
+        wt[x] = (float)(fx - x0);
+    }
 #pragma omp parallel for schedule(static)
     for (int y = 0; y < d->h; y++) {
         double fy = (y + 0.5) * sy - 0.5;
@@ -22,18 +39,18 @@ mc_status mc_plane_resize(const mc_plane *s, mc_plane *d)
         if (y0 > s->h - 1) y0 = s->h - 1;
         int y1 = y0 + 1 < s->h ? y0 + 1 : s->h - 1;
         float ty = (float)(fy - y0);
+        const float *r0 = s->data + (size_t)y0 * s->stride, *r1 = s->data + (size_t)y1 * s->stride;
+        float *o = d->data + (size_t)y * d->stride;
         for (int x = 0; x < d->w; x++) {
-            double fx = (x + 0.5) * sx - 0.5;
-            if (fx < 0) fx = 0;
-            int x0 = (int)fx;
-            if (x0 > s->w - 1) x0 = s->w - 1;
-            int x1 = x0 + 1 < s->w ? x0 + 1 : s->w - 1;
-            float tx = (float)(fx - x0);
-            float a = PX(s, x0, y0) + tx * (PX(s, x1, y0) - PX(s, x0, y0));
-            float b = PX(s, x0, y1) + tx * (PX(s, x1, y1) - PX(s, x0, y1));
-            PX(d, x, y) = a + ty * (b - a);
+            int x0 = xt[2 * x], x1 = xt[2 * x + 1];
+            float tx = wt[x];
+            float a = r0[x0] + tx * (r0[x1] - r0[x0]);
+            float b = r1[x0] + tx * (r1[x1] - r1[x0]);
+            o[x] = a + ty * (b - a);
         }
     }
+    free(xt);
+    free(wt);
     return MC_OK;
 }
 
@@ -71,15 +88,24 @@ mc_status mc_plane_gaussian(mc_plane *p, double sigma, float *scratch)
     for (int y = 0; y < h; y++) {
         const float *row = p->data + (size_t)y * p->stride;
         float *o = scratch + (size_t)y * w;
+        /* the inner columns tap by tap (a plain loop over x that vectorises, in the
+         * same order of sums), the border columns mirrored */
+        int x0 = r < w ? r : w, x1 = w - r > x0 ? w - r : x0;
+        for (int x = x0; x < x1; x++)
+            o[x] = 0;
+        for (int i = -r; i <= r; i++) {
+            const float kk = k[i + r], *src = row + i;
+            for (int x = x0; x < x1; x++)
+                o[x] += kk * src[x];
+        }
         for (int x = 0; x < w; x++) {
+            if (x == x0)
+                x = x1;
+            if (x >= w)
+                break;
             float acc = 0;
-            if (x >= r && x + r < w) {
-                for (int i = -r; i <= r; i++)
-                    acc += k[i + r] * row[x + i];
-            } else {
-                for (int i = -r; i <= r; i++)
-                    acc += k[i + r] * row[mirror(x + i, w)];
-            }
+            for (int i = -r; i <= r; i++)
+                acc += k[i + r] * row[mirror(x + i, w)];
             o[x] = acc;
         }
     }
@@ -133,7 +159,38 @@ mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
 #pragma omp parallel for schedule(static)
     for (int y = 0; y < h; y++) {
         int ym = y > 0 ? y - 1 : (h > 1 ? 1 : 0), yp = y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0);
+        int xs = 0;
+        if (nc == 3 && w > 2) {
+            /* three channels, the inner columns: straight-line code that vectorises */
+            const float *c0 = ch[0].data + (size_t)y * ch[0].stride, *c1 = ch[1].data + (size_t)y * ch[1].stride,
+                        *c2 = ch[2].data + (size_t)y * ch[2].stride;
+            const float *n0 = ch[0].data + (size_t)ym * ch[0].stride, *n1 = ch[1].data + (size_t)ym * ch[1].stride,
+                        *n2 = ch[2].data + (size_t)ym * ch[2].stride;
+            const float *s0 = ch[0].data + (size_t)yp * ch[0].stride, *s1 = ch[1].data + (size_t)yp * ch[1].stride,
+                        *s2 = ch[2].data + (size_t)yp * ch[2].stride;
+            float *o = out->data + (size_t)y * out->stride;
+            for (int x = 1; x < w - 1; x++) {
+                float gx0 = 0.5f * (c0[x + 1] - c0[x - 1]), gy0 = 0.5f * (s0[x] - n0[x]);
+                float gx1 = 0.5f * (c1[x + 1] - c1[x - 1]), gy1 = 0.5f * (s1[x] - n1[x]);
+                float gx2 = 0.5f * (c2[x + 1] - c2[x - 1]), gy2 = 0.5f * (s2[x] - n2[x]);
+                float gxx = 0, gyy = 0, gxy = 0;
+                gxx += gx0 * gx0;
+                gyy += gy0 * gy0;
+                gxy += gx0 * gy0;
+                gxx += gx1 * gx1;
+                gyy += gy1 * gy1;
+                gxy += gx1 * gy1;
+                gxx += gx2 * gx2;
+                gyy += gy2 * gy2;
+                gxy += gx2 * gy2;
+                float tr = 0.5f * (gxx + gyy), df = 0.5f * (gxx - gyy);
+                o[x] = tr + sqrtf(df * df + gxy * gxy);
+            }
+            xs = 1;
+        }
         for (int x = 0; x < w; x++) {
+            if (xs && x == 1)
+                x = w - 1;
             int xm = x > 0 ? x - 1 : (w > 1 ? 1 : 0), xp = x + 1 < w ? x + 1 : (w > 1 ? w - 2 : 0);
             float gxx = 0, gyy = 0, gxy = 0;
             for (int c = 0; c < nc; c++) {
