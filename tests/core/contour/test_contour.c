@@ -5,8 +5,9 @@
  * shadow under the body and a specular band across it. With both, a grey body whose
  * band runs along its outline at the backdrop's own brightness meets the mean and 95th
  * percentile but can lose that stretch of outline (recorded in the issue note, not
- * hidden here). Bad frames: blank, noise only, an object touching the border, a
- * cut-out with alpha. */
+ * hidden here). Every contour is a simple polygon (no knot). A thin antenna is in the
+ * contour unless a minimum width cuts it off. Bad frames: blank, noise only, an object
+ * touching the border, a cut-out with alpha. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -17,6 +18,27 @@
 
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
+
+/* pairs of segments of the closed contour that cross (a knot): 0 for a simple outline */
+static size_t crossings(const double *xy, size_t n)
+{
+    size_t c = 0;
+    for (size_t i = 0; i < n; i++) {
+        const double *a = xy + 2 * i, *b = xy + 2 * ((i + 1) % n);
+        for (size_t j = i + 2; j < n; j++) {
+            if (i == 0 && j == n - 1)
+                continue; /* neighbours across the seam */
+            const double *p = xy + 2 * j, *q = xy + 2 * ((j + 1) % n);
+            double d = (b[0] - a[0]) * (q[1] - p[1]) - (b[1] - a[1]) * (q[0] - p[0]);
+            if (d == 0)
+                continue;
+            double t = ((p[0] - a[0]) * (q[1] - p[1]) - (p[1] - a[1]) * (q[0] - p[0])) / d;
+            double u = ((p[0] - a[0]) * (b[1] - a[1]) - (p[1] - a[1]) * (b[0] - a[0])) / d;
+            c += t > 0 && t < 1 && u > 0 && u < 1;
+        }
+    }
+    return c;
+}
 
 static studio_score run_frame(int style, int colour, unsigned seed, int shadow, int specular, int *ok)
 {
@@ -37,6 +59,10 @@ static studio_score run_frame(int style, int colour, unsigned seed, int shadow, 
         return sc;
     }
     sc = studio_compare(&f, r.xy, r.count);
+    size_t knots = crossings(r.xy, r.count);
+    if (knots)
+        print_message("  the contour crosses itself %zu times\n", knots);
+    assert_int_equal(knots, 0);
     print_message("%-9s %-4s seed %3u%s%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
                   style == 4 ? "green" : colour_name[colour], seed, shadow ? " shadow" : "", specular ? " specular" : "", sc.mean, sc.p95, sc.max,
                   r.count);
