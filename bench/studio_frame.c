@@ -2,7 +2,8 @@
  * vignette, shaded body with a specular band, blur, noise, JPEG) as a PNG, for the
  * bundled demo photo and the pictures in docs/.
  * usage: studio_frame STYLE(0 sedan, 1 hatchback, 2 SUV, 3 coupe, 4 leaf; a trailing 'o':
- *        open arches, no wheels; a trailing 's': a soft shadow under it) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
+ *        open arches, no wheels; 's': a soft shadow under it; 'p': the empty studio, a
+ *        background plate for the same frame) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +22,8 @@ int main(int argc, char **argv)
     p.shadow = strchr(argv[1], 's') != NULL;
     studio_frame f;
     if (!studio_render(&p, &f))
+        return 1;
+    if (strchr(argv[1], 'p') && !studio_plate(&p, f.rgb)) /* the empty studio instead */
         return 1;
     mc_plane pl[3];
     for (int k = 0; k < 3; k++)

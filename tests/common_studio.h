@@ -176,6 +176,51 @@ static inline void studio_free(studio_frame *f)
     memset(f, 0, sizeof *f);
 }
 
+/* the empty backdrop's grey at (xx, yy): a vertical gradient and a vignette */
+static inline double studio_backdrop(int W, int H, double xx, double yy)
+{
+    double u = xx / W - 0.5, v = yy / H - 0.5;
+    return (0.90 - 0.12 * (yy / H)) * (1 - 0.35 * (u * u + v * v));
+}
+
+/* blur, Gaussian noise (Box-Muller) and JPEG, as a camera adds them */
+static inline int studio_camera(const studio *p, mc_plane pl[3], unsigned seed)
+{
+    size_t N = (size_t)p->w * p->h;
+    float *scratch = malloc(sizeof(float) * N);
+    if (!scratch)
+        return 0;
+    for (int k = 0; k < 3; k++) {
+        mc_plane_gaussian(&pl[k], p->blur_px, scratch);
+        for (size_t i = 0; i < N; i++) {
+            double u1 = studio_rand(&seed) + 1e-12, u2 = studio_rand(&seed);
+            pl[k].data[i] += (float)(p->noise * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2));
+            if (pl[k].data[i] < 0) pl[k].data[i] = 0;
+            if (pl[k].data[i] > 1) pl[k].data[i] = 1;
+        }
+    }
+    free(scratch);
+    if (p->jpeg_quality > 0)
+        mc_planes_jpeg_roundtrip(pl, p->jpeg_quality);
+    return 1;
+}
+
+/* The empty studio the frame of p was taken in (a background plate: no object, so no
+ * shadow), with the camera's own noise. rgb: 3 planes of w x h. */
+static inline int studio_plate(const studio *p, float *rgb)
+{
+    int W = p->w, H = p->h;
+    size_t N = (size_t)W * H;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            float g = (float)studio_backdrop(W, H, x, y);
+            rgb[(size_t)y * W + x] = rgb[N + (size_t)y * W + x] = g;
+            rgb[2 * N + (size_t)y * W + x] = g * 1.01f;
+        }
+    mc_plane pl[3] = {{W, H, (size_t)W, rgb}, {W, H, (size_t)W, rgb + N}, {W, H, (size_t)W, rgb + 2 * N}};
+    return studio_camera(p, pl, p->seed * 40503u + 99);
+}
+
 static inline int studio_render(const studio *p, studio_frame *f)
 {
     memset(f, 0, sizeof *f);
@@ -253,16 +298,13 @@ static inline int studio_render(const studio *p, studio_frame *f)
                                 mat = 4;
                     }
                     if (mat == 0) { /* backdrop: gradient, vignette, shadow */
-                        double u = xx / W - 0.5, v = yy / H - 0.5;
-                        double base = 0.90 - 0.12 * (yy / H);
-                        double vig = 1 - 0.35 * (u * u + v * v);
                         double sh = 1;
                         if (p->shadow) {
                             double cx = 0.5 * (xl + xr), sx2 = 0.55 * (xr - xl), syy = 0.025 * W;
                             double e = ((xx - cx) / sx2) * ((xx - cx) / sx2) + ((yy - ground) / syy) * ((yy - ground) / syy);
                             sh = 1 - 0.55 * exp(-e);
                         }
-                        float g = (float)(base * vig * sh);
+                        float g = (float)(studio_backdrop(W, H, xx, yy) * sh);
                         c[0] = g;
                         c[1] = g;
                         c[2] = g * 1.01f;
@@ -286,21 +328,8 @@ static inline int studio_render(const studio *p, studio_frame *f)
         }
     }
     mc_plane pl[3] = {{W, H, (size_t)W, R}, {W, H, (size_t)W, G}, {W, H, (size_t)W, B}};
-    float *scratch = malloc(sizeof(float) * (size_t)W * H);
-    if (!scratch)
+    if (!studio_camera(p, pl, seed))
         return 0;
-    for (int k = 0; k < 3; k++) {
-        mc_plane_gaussian(&pl[k], p->blur_px, scratch);
-        for (size_t i = 0; i < (size_t)W * H; i++) { /* Gaussian noise, Box-Muller */
-            double u1 = studio_rand(&seed) + 1e-12, u2 = studio_rand(&seed);
-            pl[k].data[i] += (float)(p->noise * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2));
-            if (pl[k].data[i] < 0) pl[k].data[i] = 0;
-            if (pl[k].data[i] > 1) pl[k].data[i] = 1;
-        }
-    }
-    free(scratch);
-    if (p->jpeg_quality > 0)
-        mc_planes_jpeg_roundtrip(pl, p->jpeg_quality);
     /* the truth: body edges outside the tyres, tyre arcs outside the body */
     size_t cap = 200000;
     f->truth = malloc(sizeof(double) * 2 * cap);

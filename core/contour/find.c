@@ -155,7 +155,8 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
      * shadow only if it is smaller than a quarter of the object and lies in its lower
      * part (a shadow falls on the floor; a pale body panel that matches a darkened
      * backdrop is neither), or if it is small (under 2 % of the object: a plan view's
-     * shadow peeking out beside a leaf) */
+     * shadow peeking out beside a leaf). A long floor shadow, all in the bottom quarter,
+     * may be up to half the object */
     size_t area = 0, removed = 0, tail = 0;
     int ytop = h, ybot = -1;
     for (int y = 0; y < h; y++)
@@ -186,7 +187,7 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
             }
             size_t pa = tail - start;
             double yc = (ysum / pa - ytop) / (ybot - ytop + 1);
-            int shadow = pa * 50 < area || (pa * 4 < area && yc > 0.5);
+            int shadow = pa * 50 < area || (pa * 4 < area && yc > 0.5) || (pa * 2 < area && yc > 0.75);
             for (size_t q = start; q < tail; q++) {
                 if (shadow) {
                     mask[stack[q]] = 0;

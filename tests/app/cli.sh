@@ -134,6 +134,11 @@ if [ -d "$DATA/car_photos" ]; then
 else
   echo "skip real photos: $DATA/car_photos not found"
 fi
+check "a generated frame with a soft shadow" "$STUDIO" 3s 0 5 shadow.png
+check "and its empty studio" "$STUDIO" 3sp 0 5 plate.png
+check "contour --background PLATE" "$M" contour shadow.png --background plate.png -o plate.csv
+check "the shadow left the object" sh -c '"$0" contour shadow.png --background plate.png -o plate2.csv | grep -q "shadow [1-9]"' "$M"
+expect_exit 2 "the plate is" "$M" contour shadow.png --background "$SAMPLE" -o x.csv
 expect_exit 2 "--min-width wants a width" "$M" contour "$SAMPLE" -o w.csv --min-width wide
 check "contour --min-width --keep-shadow" "$M" contour "$SAMPLE" -o mw.csv --min-width 12 --keep-shadow
 

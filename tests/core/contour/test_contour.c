@@ -206,6 +206,39 @@ static void antenna(void **state)
     studio_free(&f);
 }
 
+static void background_plate(void **state)
+{
+    (void)state;
+    /* an empty-studio shot of the same set (--background): the object is what differs
+     * from it, and its shadow, darker than the plate but of its colour, is left out */
+    for (int style = 0; style < 4; style++)
+        for (int colour = 0; colour < 3; colour += 2) {
+            studio p = {1280, 720, style, colour, 300u + (unsigned)(3 * style + colour), 1, 1, 90, 0.008, 0.7, 0};
+            studio_frame f;
+            assert_true(studio_render(&p, &f));
+            float *plate = malloc(sizeof(float) * 3 * 1280 * 720);
+            assert_non_null(plate);
+            assert_true(studio_plate(&p, plate));
+            mc_plane ch[3], bg[3];
+            for (int k = 0; k < 3; k++) {
+                ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+                bg[k] = (mc_plane){1280, 720, 1280, plate + (size_t)k * 1280 * 720};
+            }
+            mc_contour_result r;
+            assert_int_equal(mc_contour_find(ch, 3, NULL, bg, NULL, &r), MC_OK);
+            studio_score sc = studio_compare(&f, r.xy, r.count);
+            print_message("%-9s %-4s with a plate: mean %.3f px, p95 %.3f px, max %.3f px, shadow %.1f %% left out\n",
+                          style_name[style], colour_name[colour], sc.mean, sc.p95, sc.max, 100 * r.shadow_frac);
+            assert_true(sc.mean < 0.5);
+            assert_true(sc.p95 < 1.0);
+            assert_true(sc.max < 3.0);
+            assert_true(r.shadow_frac > 0.01);
+            mc_contour_result_free(&r);
+            free(plate);
+            studio_free(&f);
+        }
+}
+
 static void bad_frames(void **state)
 {
     (void)state;
@@ -262,7 +295,7 @@ static void bad_frames(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
-                                       cmocka_unit_test(grey_bodies), cmocka_unit_test(soft_shadow), cmocka_unit_test(antenna), cmocka_unit_test(specular_band),
+                                       cmocka_unit_test(grey_bodies), cmocka_unit_test(soft_shadow), cmocka_unit_test(antenna), cmocka_unit_test(background_plate), cmocka_unit_test(specular_band),
                                        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
