@@ -310,6 +310,25 @@ static void sedan_onto_four_styles(void **state)
     ctx_free(&c);
 }
 
+/* The same, in a studio that casts a soft shadow under the model (the contour leaves
+ * it out): the silhouette floor holds, no element inverts. */
+static void in_a_shadow(void **state)
+{
+    (void)state;
+    tmpl_ctx c;
+    ctx_init(&c, 0);
+    for (int style = 0; style < 4; style++) {
+        studio p = {1280, 720, style, 0, 20u + (unsigned)style, 1, 1, 90, 0.008, 0.7, 0};
+        fit_score s;
+        assert_true(fit_one(&c, &p, &s));
+        assert_true(s.iou >= 0.98);
+        assert_true(s.mean_pct <= 0.3);
+        assert_true(s.max_pct <= 1.5);
+        assert_int_equal(s.inverted, 0);
+    }
+    ctx_free(&c);
+}
+
 /* A clay buck: generated photos with the arches cut out and no wheels. The sedan with
  * wheels finds no tyres (MC_ADJUSTED before any morph; on photos with wheels it finds
  * them); the sedan without wheels then meets the silhouette floor, with all 15 codes,
@@ -610,7 +629,7 @@ int main(void)
         cmocka_unit_test(bad_input_is_refused),
         cmocka_unit_test(the_lattice_pair_is_the_fit),
         cmocka_unit_test(rigid_and_fixed_regions),
-        cmocka_unit_test(sedan_onto_four_styles),
+        cmocka_unit_test(sedan_onto_four_styles), cmocka_unit_test(in_a_shadow),
         cmocka_unit_test(open_arches),
         cmocka_unit_test(leaf_onto_leaves),
     };
