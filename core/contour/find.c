@@ -155,8 +155,8 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
      * shadow only if it is smaller than a quarter of the object and lies in its lower
      * part (a shadow falls on the floor; a pale body panel that matches a darkened
      * backdrop is neither), or if it is small (under 2 % of the object: a plan view's
-     * shadow peeking out beside a leaf). A long floor shadow, its centroid in the bottom quarter,
-     * may be up to half the object */
+     * shadow peeking out beside a leaf). A long floor shadow, its centroid in the bottom
+     * quarter, may be up to half the object */
     size_t area = 0, removed = 0, tail = 0;
     int ytop = h, ybot = -1;
     for (int y = 0; y < h; y++)
