@@ -202,8 +202,9 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
         for (int y = 1; y < h - 1; y++)
             for (int x = 1; x < w - 1; x++) {
                 size_t i = (size_t)y * w + x;
-                if (mask[i] && (pre[i] == 1 || (pre[i] == 3 && pass >= 2)) && (cand[i - 1] == 2 || cand[i + 1] == 2 || cand[i - (size_t)w] == 2 ||
-                                               cand[i + (size_t)w] == 2))
+                int beside = cand[i - 1] == 2 || cand[i + 1] == 2 || cand[i - (size_t)w] == 2 ||
+                             cand[i + (size_t)w] == 2;
+                if (mask[i] && (pre[i] == 1 || (pre[i] == 3 && pass >= 2)) && beside)
                     pre[i] = 2;
             }
         for (size_t i = 0; i < (size_t)w * h; i++)

@@ -64,8 +64,8 @@ static studio_score run_frame(int style, int colour, unsigned seed, int shadow, 
         print_message("  the contour crosses itself %zu times\n", knots);
     assert_int_equal(knots, 0);
     print_message("%-9s %-4s seed %3u%s%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
-                  style == 4 ? "green" : colour_name[colour], seed, shadow ? " shadow" : "", specular ? " specular" : "", sc.mean, sc.p95, sc.max,
-                  r.count);
+                  style == 4 ? "green" : colour_name[colour], seed, shadow ? " shadow" : "", specular ? " specular" : "",
+                  sc.mean, sc.p95, sc.max, r.count);
     mc_contour_result_free(&r);
     studio_free(&f);
     return sc;
@@ -146,7 +146,8 @@ static void soft_shadow(void **state)
                 continue;
             for (unsigned seed = 0; seed < 2; seed++) {
                 int ok;
-                studio_score sc = run_frame(style, colour, 100u + 13 * seed + (unsigned)(3 * style + colour), 1, 1, &ok);
+                unsigned sd = 100u + 13 * seed + (unsigned)(3 * style + colour);
+                studio_score sc = run_frame(style, colour, sd, 1, 1, &ok);
                 assert_true(ok);
                 assert_true(sc.mean < 0.5);
                 assert_true(sc.p95 < 1.0);
@@ -294,8 +295,10 @@ static void bad_frames(void **state)
 
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
-                                       cmocka_unit_test(grey_bodies), cmocka_unit_test(soft_shadow), cmocka_unit_test(antenna), cmocka_unit_test(background_plate), cmocka_unit_test(specular_band),
-                                       cmocka_unit_test(bad_frames)};
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
+        cmocka_unit_test(grey_bodies),                 cmocka_unit_test(soft_shadow),
+        cmocka_unit_test(antenna),                     cmocka_unit_test(background_plate),
+        cmocka_unit_test(specular_band),               cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
