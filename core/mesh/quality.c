@@ -1,9 +1,14 @@
 /* Element quality metrics and per-part summaries (shells in 3-D, solids by faces and
- * signed volume). Depends on mc/quality.h and libm. */
+ * signed volume). Depends on mc/quality.h and libm; large meshes are summarised on
+ * OpenMP threads when built with it. */
 #include "mc/quality.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #define RAD2DEG 57.29577951308232
 
@@ -271,25 +276,69 @@ mc_status mc_quality_summarize(const mc_mesh *m, const mc_quality_limits *limits
     else
         memset(&L, 0, sizeof L);
     mc_quality_limits_defaults(&L);
+    const size_t S = m->part_count + 1;
     for (size_t p = 0; p < m->part_count; p++)
         summary_init(&out[p], m->parts[p].id);
     summary_init(&out[m->part_count], -1);
-    long last_part = -1;
-    int64_t last_id = 0;
-    for (size_t e = 0; e < m->elem_count; e++) {
-        int t = m->elem_type[e];
-        if (t == MC_ELEM_BAR2)
-            continue;
-        mc_elem_quality q;
-        mc_quality_elem(m, e, &q);
-        int shell = t <= MC_ELEM_QUAD8;
-        if (last_part < 0 || m->elem_part[e] != last_id) {
-            last_id = m->elem_part[e];
-            last_part = mc_mesh_find_part(m, last_id);
+    int nt = 1;
+#ifdef _OPENMP
+    if (m->elem_count > 20000)
+        nt = omp_get_max_threads();
+#endif
+    /* one set of summaries per thread, merged at the end (counts add, extremes meet) */
+    mc_quality_summary *acc = out;
+    if (nt > 1) {
+        acc = malloc(sizeof *acc * S * (size_t)nt);
+        if (!acc)
+            nt = 1, acc = out;
+        else
+            for (int t = 0; t < nt; t++)
+                memcpy(acc + (size_t)t * S, out, sizeof *acc * S);
+    }
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+        int t = 0;
+#ifdef _OPENMP
+        t = omp_get_thread_num();
+#endif
+        mc_quality_summary *o = acc + (size_t)t * S;
+        long last_part = -1;
+        int64_t last_id = 0;
+#pragma omp for schedule(static)
+        for (size_t e = 0; e < m->elem_count; e++) {
+            int ty = m->elem_type[e];
+            if (ty == MC_ELEM_BAR2)
+                continue;
+            mc_elem_quality q;
+            mc_quality_elem(m, e, &q);
+            int shell = ty <= MC_ELEM_QUAD8;
+            if (last_part < 0 || m->elem_part[e] != last_id) {
+                last_id = m->elem_part[e];
+                last_part = mc_mesh_find_part(m, last_id);
+            }
+            if (last_part >= 0)
+                summary_add(&o[last_part], &q, shell, &L);
+            summary_add(&o[m->part_count], &q, shell, &L);
         }
-        if (last_part >= 0)
-            summary_add(&out[last_part], &q, shell, &L);
-        summary_add(&out[m->part_count], &q, shell, &L);
+    }
+    if (acc != out) {
+        for (int t = 0; t < nt; t++)
+            for (size_t k = 0; k < S; k++) {
+                const mc_quality_summary *a = &acc[(size_t)t * S + k];
+                mc_quality_summary *b = &out[k];
+                b->count += a->count;
+                b->warn += a->warn;
+                b->error += a->error;
+                b->inverted += a->inverted;
+                b->collapsed += a->collapsed;
+                if (a->max_aspect > b->max_aspect) b->max_aspect = a->max_aspect;
+                if (a->min_angle_deg < b->min_angle_deg) b->min_angle_deg = a->min_angle_deg;
+                if (a->max_angle_deg > b->max_angle_deg) b->max_angle_deg = a->max_angle_deg;
+                if (a->max_skew_deg > b->max_skew_deg) b->max_skew_deg = a->max_skew_deg;
+                if (a->max_warp_deg > b->max_warp_deg) b->max_warp_deg = a->max_warp_deg;
+                if (a->min_jacobian < b->min_jacobian) b->min_jacobian = a->min_jacobian;
+            }
+        free(acc);
     }
     return MC_OK;
 }

@@ -217,6 +217,7 @@ static double icp(const double *q, size_t K, const double *T, size_t M, const mc
             x[2 * i] = s * (c * q[2 * i] - sn * q[2 * i + 1]) + tu;
             x[2 * i + 1] = s * (sn * q[2 * i] + c * q[2 * i + 1]) + tv;
         }
+#pragma omp parallel for schedule(static) if (K * M > 20000)
         for (size_t i = 0; i < K; i++) {
             double bd = INFINITY;
             size_t bj = 0;
