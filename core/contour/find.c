@@ -425,18 +425,14 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     for (int c = 0; c < nc; c++) {
         wc[c] = (mc_plane){w, h, (size_t)w, buf + (size_t)c * n};
         wb[c] = (mc_plane){w, h, (size_t)w, buf + (size_t)(nc + c) * n};
-        if (mc_plane_resize(&ch[c], &wc[c]) || (bg && mc_plane_resize(&bg[c], &wb[c]))) {
-            st = MC_ERR_NOMEM;
-            goto done;
-        }
+        mc_plane_resize(&ch[c], &wc[c]);
+        if (bg)
+            mc_plane_resize(&bg[c], &wb[c]);
     }
     /* object mask */
     if (alpha) {
         /* an alpha channel that is opaque all over (a photo saved as RGBA) is no cut-out */
-        if (mc_plane_resize(alpha, &D)) {
-            st = MC_ERR_NOMEM;
-            goto done;
-        }
+        mc_plane_resize(alpha, &D);
         size_t opaque = 0;
         for (size_t i = 0; i < n; i++)
             opaque += mask[i] = D.data[i] > 0.5f;

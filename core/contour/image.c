@@ -4,7 +4,6 @@
 #include "mc/contour.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define PX(p, x, y) ((p)->data[(size_t)(y) * (p)->stride + (size_t)(x)])
@@ -14,43 +13,41 @@ mc_status mc_plane_resize(const mc_plane *s, mc_plane *d)
     if (!s || !d || s->w < 1 || s->h < 1 || d->w < 1 || d->h < 1 || !s->data || !d->data)
         return MC_ERR_INVALID_ARG;
     double sx = (double)s->w / d->w, sy = (double)s->h / d->h;
-    /* the columns' source pair and weight are the same on every row: a table */
-    int *xt = malloc(2 * sizeof(int) * (size_t)d->w);
-    float *wt = malloc(sizeof(float) * (size_t)d->w);
-    if (!xt || !wt) {
-        free(xt);
-        free(wt);
-        return MC_ERR_NOMEM;
-    }
-    for (int x = 0; x < d->w; x++) {
-        double fx = (x + 0.5) * sx - 0.5;
-        if (fx < 0) fx = 0;
-        int x0 = (int)fx;
-        if (x0 > s->w - 1) x0 = s->w - 1;
-        xt[2 * x] = x0;
-        xt[2 * x + 1] = x0 + 1 < s->w ? x0 + 1 : s->w - 1;
-        wt[x] = (float)(fx - x0);
-    }
+    /* the columns' source pair and weight are the same on every row: a table, for a
+     * block of columns at a time (on the stack, nothing allocated per frame) */
+    enum { BLOCK = 1024 };
+    for (int bx = 0; bx < d->w; bx += BLOCK) {
+        int bn = d->w - bx < BLOCK ? d->w - bx : BLOCK;
+        int xt[2 * BLOCK];
+        float wt[BLOCK];
+        for (int k = 0; k < bn; k++) {
+            double fx = (bx + k + 0.5) * sx - 0.5;
+            if (fx < 0) fx = 0;
+            int x0 = (int)fx;
+            if (x0 > s->w - 1) x0 = s->w - 1;
+            xt[2 * k] = x0;
+            xt[2 * k + 1] = x0 + 1 < s->w ? x0 + 1 : s->w - 1;
+            wt[k] = (float)(fx - x0);
+        }
 #pragma omp parallel for schedule(static)
-    for (int y = 0; y < d->h; y++) {
-        double fy = (y + 0.5) * sy - 0.5;
-        if (fy < 0) fy = 0;
-        int y0 = (int)fy;
-        if (y0 > s->h - 1) y0 = s->h - 1;
-        int y1 = y0 + 1 < s->h ? y0 + 1 : s->h - 1;
-        float ty = (float)(fy - y0);
-        const float *r0 = s->data + (size_t)y0 * s->stride, *r1 = s->data + (size_t)y1 * s->stride;
-        float *o = d->data + (size_t)y * d->stride;
-        for (int x = 0; x < d->w; x++) {
-            int x0 = xt[2 * x], x1 = xt[2 * x + 1];
-            float tx = wt[x];
-            float a = r0[x0] + tx * (r0[x1] - r0[x0]);
-            float b = r1[x0] + tx * (r1[x1] - r1[x0]);
-            o[x] = a + ty * (b - a);
+        for (int y = 0; y < d->h; y++) {
+            double fy = (y + 0.5) * sy - 0.5;
+            if (fy < 0) fy = 0;
+            int y0 = (int)fy;
+            if (y0 > s->h - 1) y0 = s->h - 1;
+            int y1 = y0 + 1 < s->h ? y0 + 1 : s->h - 1;
+            float ty = (float)(fy - y0);
+            const float *r0 = s->data + (size_t)y0 * s->stride, *r1 = s->data + (size_t)y1 * s->stride;
+            float *o = d->data + (size_t)y * d->stride + bx;
+            for (int k = 0; k < bn; k++) {
+                int x0 = xt[2 * k], x1 = xt[2 * k + 1];
+                float tx = wt[k];
+                float a = r0[x0] + tx * (r0[x1] - r0[x0]);
+                float b = r1[x0] + tx * (r1[x1] - r1[x0]);
+                o[k] = a + ty * (b - a);
+            }
         }
     }
-    free(xt);
-    free(wt);
     return MC_OK;
 }
 

@@ -267,6 +267,16 @@ static void fit_wheels(mc_fit *fit, const double *P0, size_t NP)
     }
 }
 
+/* the fit's per-frame work buffers */
+static void free_work(double *img, double *al, double *pts, double *duv, unsigned char *fx)
+{
+    free(img);
+    free(al);
+    free(pts);
+    free(duv);
+    free(fx);
+}
+
 mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_params *params)
 {
     if (!fit || !fit->tmpl || !xy || n < 8)
@@ -316,11 +326,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     double *pts = malloc(3 * (NP + nfix_used) * sizeof *pts), *duv = malloc(2 * (NP + nfix_used) * sizeof *duv);
     unsigned char *fx = calloc(NP + nfix_used, 1);
     if (!img || !al || !pts || !duv || !fx) {
-        free(img);
-        free(al);
-        free(pts);
-        free(duv);
-        free(fx);
+        free_work(img, al, pts, duv, fx);
         return MC_ERR_NOMEM;
     }
     for (size_t i = 0; i < n; i++)
@@ -343,11 +349,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
                     fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w] && fit->wheel_rise[w] > 0.3 * fit->wheel_radius[w];
             }
         if (seen && open) {
-            free(img);
-            free(al);
-            free(pts);
-            free(duv);
-            free(fx);
+            free_work(img, al, pts, duv, fx);
             fit->ms_align = t1 - t0;
             fit->ms_features = t2 - t1;
             fit->ms_cb1 = t3 - t2;
@@ -461,11 +463,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect)
             break;
     }
-    free(img);
-    free(al);
-    free(pts);
-    free(duv);
-    free(fx);
+    free_work(img, al, pts, duv, fx);
     fit->ms_align = t1 - t0;
     fit->ms_features = t2 - t1;
     fit->ms_cb1 = t3 - t2;

@@ -21,8 +21,7 @@ typedef struct mc_plane {
 } mc_plane;
 
 /** Bilinear resize of src into dst (dst->w, dst->h set by the caller), pixel centres
- *  aligned (OpenCV's INTER_LINEAR convention). MC_ERR_INVALID_ARG for empty planes,
- *  MC_ERR_NOMEM when its column table cannot be allocated. */
+ *  aligned (OpenCV's INTER_LINEAR convention). MC_ERR_INVALID_ARG for empty planes. */
 mc_status mc_plane_resize(const mc_plane *src, mc_plane *dst);
 
 /** In-place separable Gaussian blur, kernel radius ceil(3 sigma), mirrored borders.
