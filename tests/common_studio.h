@@ -402,20 +402,14 @@ static inline void studio_codes(const studio *p, const studio_frame *f, double c
             codes[map[k]][1] = V[1];
             continue;
         }
-        /* a rounded corner's place: where the smoothed curve (Chaikin's limit, the
-         * quadratic B-spline whose piece for this corner runs from the midpoint of one
-         * leg to the midpoint of the other; from the end itself next to an end) has
-         * turned half way, its tangent along the bisector of the legs' directions */
+        /* a rounded corner's place: where the smoothed curve has turned half way, its
+         * tangent along the bisector of the legs' directions. The smoothing's limit is
+         * the uniform quadratic B-spline over the corners with each end doubled (corner
+         * cutting that keeps the ends runs straight from an end to the middle of its
+         * leg), so every corner's piece, next to an end too, runs from the midpoint of
+         * one leg to the midpoint of the other */
         const double *A = f->corner[k - 1], *B = f->corner[k + 1];
         double m1[2] = {0.5 * (A[0] + V[0]), 0.5 * (A[1] + V[1])}, m2[2] = {0.5 * (B[0] + V[0]), 0.5 * (B[1] + V[1])};
-        if (k == 1) {
-            m1[0] = A[0];
-            m1[1] = A[1];
-        }
-        if (k == f->corner_n - 2) {
-            m2[0] = B[0];
-            m2[1] = B[1];
-        }
         double e1[2] = {V[0] - m1[0], V[1] - m1[1]}, e2[2] = {m2[0] - V[0], m2[1] - V[1]};
         double l1 = hypot(e1[0], e1[1]), l2 = hypot(e2[0], e2[1]);
         double d[2] = {e1[0] / l1 + e2[0] / l2, e1[1] / l1 + e2[1] / l2};

@@ -168,6 +168,256 @@ static int polyline_fit(const double *uv, const double *cum, size_t n, double P,
     return 0;
 }
 
+/* Solves the k x k symmetric positive definite system A x = b in place (Cholesky);
+ * returns -1 when it is not positive definite. */
+static int spd_solve(double *A, double *b, size_t k)
+{
+    for (size_t j = 0; j < k; j++) {
+        double d = A[j * k + j];
+        for (size_t q = 0; q < j; q++)
+            d -= A[j * k + q] * A[j * k + q];
+        if (!(d > 0))
+            return -1;
+        d = sqrt(d);
+        A[j * k + j] = d;
+        for (size_t i = j + 1; i < k; i++) {
+            double v = A[i * k + j];
+            for (size_t q = 0; q < j; q++)
+                v -= A[i * k + q] * A[j * k + q];
+            A[i * k + j] = v / d;
+        }
+    }
+    for (size_t i = 0; i < k; i++) {
+        double v = b[i];
+        for (size_t q = 0; q < i; q++)
+            v -= A[i * k + q] * b[q];
+        b[i] = v / A[i * k + i];
+    }
+    for (size_t i = k; i-- > 0;) {
+        double v = b[i];
+        for (size_t q = i + 1; q < k; q++)
+            v -= A[q * k + i] * b[q];
+        b[i] = v / A[i * k + i];
+    }
+    return 0;
+}
+
+/* The profile model: the uniform quadratic B-spline over D[0] .. D[K + 1] (the control
+ * polygon with each end doubled, as corner cutting that keeps the ends makes it: a
+ * straight run from each end to the middle of its leg). Piece j (1..K) is the quadratic
+ * Bezier from the midpoint of D[j - 1] and D[j], over D[j], to the midpoint of D[j] and
+ * D[j + 1]. */
+static void bspline_piece(const double (*D)[2], size_t j, double q0[2], double q2[2])
+{
+    for (int d = 0; d < 2; d++) {
+        q0[d] = 0.5 * (D[j - 1][d] + D[j][d]);
+        q2[d] = 0.5 * (D[j][d] + D[j + 1][d]);
+    }
+}
+
+/* Newton steps from *t on the squared distance of x to piece j; returns the squared
+ * distance at the refined *t (never worse than at the start). */
+static double foot_newton(const double (*D)[2], const double x[2], size_t j, double *t)
+{
+    double q0[2], q2[2], u = *t;
+    bspline_piece(D, j, q0, q2);
+    const double *c = D[j];
+    double a[2] = {q0[0] - 2 * c[0] + q2[0], q0[1] - 2 * c[1] + q2[1]};
+    double cur = INFINITY;
+    for (int it = 0; it < 6; it++) {
+        double b0 = (1 - u) * (1 - u), b1 = 2 * u * (1 - u), b2 = u * u;
+        double px = b0 * q0[0] + b1 * c[0] + b2 * q2[0] - x[0], py = b0 * q0[1] + b1 * c[1] + b2 * q2[1] - x[1];
+        double d = px * px + py * py;
+        if (d >= cur)
+            break; /* no better: the last u stands */
+        cur = d;
+        *t = u;
+        double dx = 2 * (1 - u) * (c[0] - q0[0]) + 2 * u * (q2[0] - c[0]);
+        double dy = 2 * (1 - u) * (c[1] - q0[1]) + 2 * u * (q2[1] - c[1]);
+        double g = px * dx + py * dy, h = dx * dx + dy * dy + 2 * (px * a[0] + py * a[1]);
+        if (!(h > 0))
+            break;
+        u -= g / h;
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+    }
+    return cur;
+}
+
+/* A designer's profile is a polygon of character lines with rounded corners: the
+ * smooth curve of a quadratic B-spline over a few control vertices, each corner's
+ * rounding running from the middle of one leg to the middle of the next. This fits that
+ * control polygon to the stretch of the contour from arc position s0 over len, its two
+ * ends held at the stretch's ends, with the k inner vertices V (aligned units; in: a
+ * start such as the best polyline's vertices, out: the fit). Each round takes every
+ * sample's nearest curve point and solves for the vertices that bring the curve's
+ * tangent lines there onto the samples (squared-distance minimisation, damped as
+ * Levenberg-Marquardt: a round that does not lower the error is undone and the next
+ * step damped harder). Returns the RMS distance of the stretch's samples to the fitted
+ * curve, or -1 when out of memory or degenerate. */
+static double corner_polygon_fit(const double *uv, const double *cum, size_t n, double P, double s0, double len,
+                                 size_t k, double (*V)[2])
+{
+    enum { NS = 240, NT = 24, ROUNDS = 60 };
+    const double TANG = 0.001; /* weight of the error along the tangent: a little, for stability */
+    const size_t K = k + 2;    /* pieces */
+    double (*D)[2] = malloc((K + 2) * sizeof *D), (*X)[2] = malloc(NS * sizeof *X);
+    size_t K2 = 2 * k;
+    double *A = malloc(2 * K2 * K2 * sizeof *A), *bb = malloc(2 * K2 * sizeof *bb), (*Vb)[2] = malloc(k * sizeof *Vb);
+    double ft[NS];
+    size_t fp[NS];
+    if (!D || !X || !A || !bb || !Vb) {
+        free(D);
+        free(X);
+        free(A);
+        free(bb);
+        free(Vb);
+        return -1;
+    }
+    double *Ab = A + K2 * K2, *bbb = bb + K2; /* the accepted round's system */
+    for (size_t j = 0; j < NS; j++) {
+        size_t q = at_arc(cum, n, P, s0 + len * (double)j / (NS - 1));
+        X[j][0] = uv[2 * q];
+        X[j][1] = uv[2 * q + 1];
+    }
+    /* D: the first end twice, the k vertices, the last end twice */
+    memcpy(D[0], X[0], sizeof D[0]);
+    memcpy(D[1], X[0], sizeof D[0]);
+    memcpy(D[K], X[NS - 1], sizeof D[0]);
+    memcpy(D[K + 1], X[NS - 1], sizeof D[0]);
+    memcpy(D + 2, V, k * sizeof *D);
+    double mu = 1e-3, rmsb = INFINITY;
+    for (int round = 0; round <= ROUNDS; round++) {
+        memset(A, 0, K2 * K2 * sizeof *A);
+        memset(bb, 0, K2 * sizeof *bb);
+        double e2 = 0;
+        for (size_t j = 0; j < NS; j++) {
+            /* the nearest curve point: the previous round's foot followed, and every
+             * fourth round also searched afresh on a coarse grid of every piece; refined
+             * by Newton (into the next piece at a piece's end) */
+            double best = INFINITY, bt = 0;
+            size_t bp = 1;
+            for (size_t i = 1; i <= K && round % 4 == 0; i++) {
+                double q0[2], q2[2];
+                bspline_piece((const double (*)[2])D, i, q0, q2);
+                for (int t = 0; t <= NT; t++) {
+                    double u = (double)t / NT, b0 = (1 - u) * (1 - u), b1 = 2 * u * (1 - u), b2 = u * u;
+                    double x = b0 * q0[0] + b1 * D[i][0] + b2 * q2[0], y = b0 * q0[1] + b1 * D[i][1] + b2 * q2[1];
+                    double d = (x - X[j][0]) * (x - X[j][0]) + (y - X[j][1]) * (y - X[j][1]);
+                    if (d < best) {
+                        best = d;
+                        bt = u;
+                        bp = i;
+                    }
+                }
+            }
+            if (round % 4 != 0) {
+                bp = fp[j];
+                bt = ft[j];
+            }
+            best = foot_newton((const double (*)[2])D, X[j], bp, &bt);
+            if (round % 4 == 0 && round > 0) {
+                double pt = ft[j], pd = foot_newton((const double (*)[2])D, X[j], fp[j], &pt);
+                if (pd < best) {
+                    best = pd;
+                    bp = fp[j];
+                    bt = pt;
+                }
+            }
+            if ((bt >= 1 && bp < K) || (bt <= 0 && bp > 1)) {
+                size_t np = bt >= 1 ? bp + 1 : bp - 1;
+                double nt = bt >= 1 ? 0 : 1, nd = foot_newton((const double (*)[2])D, X[j], np, &nt);
+                if (nd < best) {
+                    best = nd;
+                    bp = np;
+                    bt = nt;
+                }
+            }
+            fp[j] = bp;
+            ft[j] = bt;
+            e2 += best;
+            if (round == ROUNDS)
+                continue;
+            /* the sample's weights on D[bp - 1], D[bp], D[bp + 1], and the metric of
+             * its error: across the tangent, with a little along it */
+            double q0[2], q2[2];
+            bspline_piece((const double (*)[2])D, bp, q0, q2);
+            double u = bt, b0 = (1 - u) * (1 - u), b1 = 2 * u * (1 - u), b2 = u * u;
+            double tx = 2 * (1 - u) * (D[bp][0] - q0[0]) + 2 * u * (q2[0] - D[bp][0]);
+            double ty = 2 * (1 - u) * (D[bp][1] - q0[1]) + 2 * u * (q2[1] - D[bp][1]), tl = hypot(tx, ty);
+            tx = tl > 0 ? tx / tl : 1;
+            ty = tl > 0 ? ty / tl : 0;
+            double w[3] = {0.5 * b0, b1 + 0.5 * b0 + 0.5 * b2, 0.5 * b2};
+            double r[2] = {X[j][0], X[j][1]};
+            for (int a = 0; a < 3; a++) {
+                size_t da = bp - 1 + (size_t)a;
+                if (da < 2 || da > k + 1) { /* an end: known */
+                    r[0] -= w[a] * D[da][0];
+                    r[1] -= w[a] * D[da][1];
+                }
+            }
+            double M[2][2] = {{ty * ty + TANG * tx * tx, -tx * ty + TANG * tx * ty},
+                              {-tx * ty + TANG * tx * ty, tx * tx + TANG * ty * ty}};
+            for (int a = 0; a < 3; a++) {
+                size_t da = bp - 1 + (size_t)a;
+                if (da < 2 || da > k + 1)
+                    continue;
+                for (int ca = 0; ca < 2; ca++) {
+                    size_t ra = 2 * (da - 2) + (size_t)ca;
+                    bb[ra] += w[a] * (M[ca][0] * r[0] + M[ca][1] * r[1]);
+                    for (int b = 0; b < 3; b++) {
+                        size_t db = bp - 1 + (size_t)b;
+                        if (db < 2 || db > k + 1)
+                            continue;
+                        for (int cb = 0; cb < 2; cb++)
+                            A[ra * K2 + 2 * (db - 2) + (size_t)cb] += w[a] * w[b] * M[ca][cb];
+                    }
+                }
+            }
+        }
+        double rms = sqrt(e2 / NS);
+        if (rms <= rmsb) {
+            double gain = rmsb - rms;
+            rmsb = rms;
+            memcpy(Vb, D + 2, k * sizeof *Vb);
+            memcpy(Ab, A, K2 * K2 * sizeof *A);
+            memcpy(bbb, bb, K2 * sizeof *bb);
+            mu = fmax(mu / 3, 1e-9);
+            if (round > 0 && gain < 1e-9 * len)
+                break; /* converged */
+        } else {
+            memcpy(D + 2, Vb, k * sizeof *Vb);
+            memcpy(A, Ab, K2 * K2 * sizeof *A);
+            memcpy(bb, bbb, K2 * sizeof *bb);
+            mu *= 10;
+        }
+        if (round == ROUNDS)
+            break;
+        double tr = 0;
+        for (size_t i = 0; i < K2; i++)
+            tr += A[i * K2 + i] / (double)K2;
+        double damp = mu * tr + 1e-12;
+        for (size_t i = 0; i < K2; i++) {
+            A[i * K2 + i] += damp;
+            bb[i] += damp * D[2 + i / 2][i % 2];
+        }
+        if (spd_solve(A, bb, K2)) {
+            rmsb = -1;
+            break;
+        }
+        for (size_t i = 0; i < k; i++) {
+            D[2 + i][0] = bb[2 * i];
+            D[2 + i][1] = bb[2 * i + 1];
+        }
+    }
+    memcpy(V, Vb, k * sizeof *Vb);
+    free(D);
+    free(X);
+    free(A);
+    free(bb);
+    free(Vb);
+    return rmsb;
+}
+
 /* v of a closed polygon's area centroid */
 static double centroid_v(const double *xy, size_t n)
 {
@@ -252,10 +502,11 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
     /* 1. the template's strong features (a turn of SHARP_DEG or more over +-1 % of the
      * perimeter: bumper corners, arch ends, a leaf's tip) by position, then at the
      * sharpest turn of the same sense within 2 % of the perimeter */
-    int *strong = calloc(F, sizeof *strong), *by_arc = calloc(F, sizeof *by_arc);
-    if (!strong || !by_arc) {
+    int *strong = calloc(F, sizeof *strong), *by_arc = calloc(F, sizeof *by_arc), *fitted = calloc(F, sizeof *fitted);
+    if (!strong || !by_arc || !fitted) {
         free(strong);
         free(by_arc);
+        free(fitted);
         st = MC_ERR_NOMEM;
         goto done;
     }
@@ -293,6 +544,39 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
             strong[f] = 1;
             nstrong++;
         }
+    }
+    /* a strong convex turn that the template rounds (a tail, a hood's front: most of
+     * its turn lies outside +-0.2 % of the perimeter) is a corner of the control
+     * polygon, not an end of it: it is fitted with the weak ones. (A concave notch, where
+     * a wheel arch meets the sill, stays an end.) */
+    {
+        double *fine = malloc(M * sizeof *fine);
+        if (!fine) {
+            free(strong);
+            free(by_arc);
+            free(fitted);
+            st = MC_ERR_NOMEM;
+            goto done;
+        }
+        turning(T, M, tcum, PT, 0.002 * PT, fine);
+        for (size_t f = 0; f < F && nstrong > 1; f++) {
+            size_t ti = prof->features[f].index < M ? prof->features[f].index : 0;
+            if (!strong[f] || tturn[ti] <= 0)
+                continue;
+            /* the sharpest fine turn of the same sense within +-0.5 % (an arch's end
+             * sits next to its corner, not on it) */
+            double peak = 0;
+            for (size_t q = 0; q < M; q++) {
+                double ds = fabs(tcum[q] - tcum[ti]);
+                if (fmin(ds, PT - ds) <= 0.005 * PT)
+                    peak = fmax(peak, tturn[ti] > 0 ? fine[q] : -fine[q]);
+            }
+            if (peak < 0.6 * fabs(tturn[ti])) {
+                strong[f] = 0;
+                nstrong--;
+            }
+        }
+        free(fine);
     }
     /* 2. the weak features between two strong ones (a car's top line between its nose
      * and its tail, a leaf's blunt base): the image's stretch between them is
@@ -335,7 +619,8 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
             double t0 = tcum[prof->features[a].index], tl = fmod(tcum[prof->features[b].index] - t0 + 2 * PT, PT);
             if (tl <= 0)
                 tl = PT;
-            int ok = 0;
+            int ok = 0, have_cp = 0;
+            double V[32][2];
             for (int round = 0; round < (int)k && na > 0; round++) {
                 na = 0;
                 for (size_t q = 0; q < k; q++)
@@ -347,13 +632,51 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 if (polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
                     break;
                 ok = 1;
-                /* the polyline's turn at each vertex against the template's sense */
+                /* the control polygon, from two starts (the better fit kept): the
+                 * polyline's vertices, and the contour points where the template's
+                 * proportions put them */
+                double W[32][2];
+                for (size_t q = 0; q < na; q++) {
+                    V[q][0] = uv[2 * vert[q]];
+                    V[q][1] = uv[2 * vert[q] + 1];
+                    size_t iq = at_arc(cum, n, P, s0 + phi[q] * len);
+                    W[q][0] = uv[2 * iq];
+                    W[q][1] = uv[2 * iq + 1];
+                }
+                /* (one corner between two ends, a wheel arch's top, is no polygon) */
+                double rv = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, V) : -1;
+                double rw = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, W) : -1;
+                if (rw >= 0 && (rv < 0 || rw < rv)) {
+                    rv = rw;
+                    memcpy(V, W, na * sizeof V[0]);
+                }
+                have_cp = rv >= 0 && rv < 0.01 * len;
+                for (size_t q = 0; q < na && have_cp; q++) {
+                    /* a vertex far off the stretch: a fit gone astray */
+                    double bd = INFINITY;
+                    for (int j = 0; j <= 240; j++) {
+                        size_t ij = at_arc(cum, n, P, s0 + len * j / 240.0);
+                        bd = fmin(bd, hypot(uv[2 * ij] - V[q][0], uv[2 * ij + 1] - V[q][1]));
+                    }
+                    if (bd > 0.25 * len)
+                        have_cp = 0;
+                }
+                /* each vertex's turn against the template's sense: the control
+                 * polygon's, or the polyline's when the fit failed */
                 double worst = 0;
                 size_t wq = SIZE_MAX;
                 for (size_t q = 0; q < na; q++) {
-                    size_t pa = q ? vert[q - 1] : idx[a], pb = q + 1 < na ? vert[q + 1] : idx[b], pv = vert[q];
-                    double e1[2] = {uv[2 * pv] - uv[2 * pa], uv[2 * pv + 1] - uv[2 * pa + 1]};
-                    double e2[2] = {uv[2 * pb] - uv[2 * pv], uv[2 * pb + 1] - uv[2 * pv + 1]};
+                    const double *pa, *pv, *pb;
+                    if (have_cp) {
+                        pa = q ? V[q - 1] : uv + 2 * idx[a];
+                        pv = V[q];
+                        pb = q + 1 < na ? V[q + 1] : uv + 2 * idx[b];
+                    } else {
+                        pa = uv + 2 * (q ? vert[q - 1] : idx[a]);
+                        pv = uv + 2 * vert[q];
+                        pb = uv + 2 * (q + 1 < na ? vert[q + 1] : idx[b]);
+                    }
+                    double e1[2] = {pv[0] - pa[0], pv[1] - pa[1]}, e2[2] = {pb[0] - pv[0], pb[1] - pv[1]};
                     double tp = atan2(e1[0] * e2[1] - e1[1] * e2[0], e1[0] * e2[0] + e1[1] * e2[1]) * 180 / M_PI;
                     double tt = tturn[prof->features[(a + 1 + act[q]) % F].index];
                     /* (a turn near 180 deg, a blunt end between two legs that meet, has no sense) */
@@ -370,6 +693,61 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 continue;
             for (size_t q = 0; q < na; q++)
                 idx[(a + 1 + act[q]) % F] = vert[q];
+            /* the kept ones: at the half-turn points of the control polygon's rounded
+             * corners */
+            if (na > 0 && have_cp) {
+                double D[36][2];
+                memcpy(D[0], uv + 2 * idx[a], sizeof D[0]);
+                memcpy(D[1], uv + 2 * idx[a], sizeof D[0]);
+                memcpy(D + 2, V, na * sizeof V[0]);
+                memcpy(D[na + 2], uv + 2 * idx[b], sizeof D[0]);
+                memcpy(D[na + 3], uv + 2 * idx[b], sizeof D[0]);
+                size_t hit[32];
+                double prev = -1;
+                int good = 1;
+                for (size_t q = 0; q < na && good; q++) {
+                    double q0[2], q2[2];
+                    const double *c = D[q + 2];
+                    bspline_piece((const double (*)[2])D, q + 2, q0, q2);
+                    double e1[2] = {c[0] - q0[0], c[1] - q0[1]};
+                    double e2[2] = {q2[0] - c[0], q2[1] - c[1]};
+                    double l1 = hypot(e1[0], e1[1]), l2 = hypot(e2[0], e2[1]);
+                    if (!(l1 > 0 && l2 > 0)) {
+                        good = 0;
+                        break;
+                    }
+                    double d[2] = {e1[0] / l1 + e2[0] / l2, e1[1] / l1 + e2[1] / l2};
+                    /* B'(t) = 2 (1 - t) e1 + 2 t e2, parallel to the bisector d */
+                    double ca = e1[0] * d[1] - e1[1] * d[0], cb = e2[0] * d[1] - e2[1] * d[0];
+                    double t = ca != cb ? ca / (ca - cb) : 0.5;
+                    t = t < 0 ? 0 : t > 1 ? 1 : t;
+                    double pt[2];
+                    for (int dd = 0; dd < 2; dd++)
+                        pt[dd] = (1 - t) * (1 - t) * q0[dd] + 2 * t * (1 - t) * c[dd] + t * t * q2[dd];
+                    /* the nearest contour point of the stretch */
+                    double bd = INFINITY, bs = 0;
+                    size_t bi = vert[q];
+                    for (int j = 0; j <= 960; j++) {
+                        double sj = s0 + len * j / 960.0;
+                        size_t ij = at_arc(cum, n, P, sj);
+                        double dj = hypot(uv[2 * ij] - pt[0], uv[2 * ij + 1] - pt[1]);
+                        if (dj < bd) {
+                            bd = dj;
+                            bi = ij;
+                            bs = sj;
+                        }
+                    }
+                    if (bd > 0.02 * len || bs <= prev)
+                        good = 0;
+                    prev = bs;
+                    hit[q] = bi;
+                }
+                if (good)
+                    for (size_t q = 0; q < na; q++) {
+                        idx[(a + 1 + act[q]) % F] = hit[q];
+                        fitted[(a + 1 + act[q]) % F] = 1;
+                    }
+            }
             /* the dropped ones: by arc length between their kept neighbours */
             for (size_t q = 0; q < k; q++) {
                 if (!dropped[q])
@@ -386,7 +764,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 double ia = cum[idx[fa]], spanI = fmod(cum[idx[fb]] - ia + 2 * P, P);
                 if (spanT > 0)
                     idx[(a + 1 + q) % F] = at_arc(cum, n, P, ia + offT / spanT * spanI);
-                by_arc[(a + 1 + q) % F] = 1;
+                by_arc[(a + 1 + q) % F] = 2; /* 2: its corner is missing */
             }
         }
     free(strong);
@@ -396,7 +774,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
     for (int pass = 0; pass < 2 && F >= 2; pass++)
         for (size_t f = 0; f < F; f++) {
             double tt = tturn[prof->features[f].index < M ? prof->features[f].index : 0];
-            if (fabs(tt) >= SHARP_DEG || by_arc[f])
+            if (fabs(tt) >= SHARP_DEG || by_arc[f] || fitted[f])
                 continue;
             /* the neighbours that sit at corners of their own (not placed by arc length) */
             size_t fa = (f + F - 1) % F, fb = (f + 1) % F;
@@ -435,7 +813,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
             }
             idx[f] = bk;
         }
-    free(by_arc);
+    free(fitted);
     for (size_t f = 0; f < F; f++) {
         const mc_feature *tf = &prof->features[f];
         /* the confidence: how well the turning-angle profiles over +-2 % of the
@@ -492,7 +870,9 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
         h->uv[1] = uv[2 * idx[f] + 1];
         h->confidence = conf[f];
         h->pinned = pinned[f];
+        h->inferred = by_arc[f] == 2 && !pinned[f];
     }
+    free(by_arc);
 done:
     free(uv);
     free(order);

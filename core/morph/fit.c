@@ -323,7 +323,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     for (size_t i = 0; i < T->node_count; i++)
         nfix += fit->node_fixed[i];
     size_t fix_step = nfix > 2000 ? nfix / 2000 + 1 : 1, nfix_used = nfix ? (nfix + fix_step - 1) / fix_step : 0;
-    double *pts = malloc(3 * (NP + nfix_used) * sizeof *pts), *duv = malloc(2 * (NP + nfix_used) * sizeof *duv);
+    /* duv holds the targets, then the points' tangents */
+    double *pts = malloc(3 * (NP + nfix_used) * sizeof *pts), *duv = malloc(4 * (NP + nfix_used) * sizeof *duv);
     unsigned char *fx = calloc(NP + nfix_used, 1);
     if (!img || !al || !pts || !duv || !fx) {
         free_work(img, al, pts, duv, fx);
@@ -356,16 +357,54 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             return MC_ADJUSTED;
         }
     }
-    /* DFFD: CB0's polygon onto CB1, fixed nodes stay. A morph that folds elements (or
-     * nearly: an aspect ratio twenty times the template's worst) is solved again with
-     * ten times the smoothness, up to three times: a smoother map that misses the
-     * contour by more is better than a folded mesh */
+    /* DFFD: CB0's polygon onto CB1, fixed nodes stay, kept near conformal (elements keep
+     * their shape where they can). A morph that folds elements (or nearly: an aspect
+     * ratio twenty times the template's worst; or, with the codes held, more than 1 % of
+     * the elements past an error limit) is solved again: first with the feature
+     * points free to slide a little along the contour, then as freely as the rest, then
+     * with ten, a hundred and a thousand times the smoothness. The codes give way first,
+     * then the contour: a smoother map that misses the contour by more is better than a
+     * folded mesh */
     double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 1e-3;
+    /* CB1's points between the feature points slide along CB1: the codes land where
+     * they were found, and a segment that is shorter or longer than the template's is
+     * squeezed or stretched as smoothly as the lattice can, not point for point */
+    double *tg = duv + 2 * (NP + nfix_used);
+    memset(tg, 0, 2 * (NP + nfix_used) * sizeof *tg);
+    for (size_t q = 0; q < NP; q++) {
+        size_t qa = (q + NP - 1) % NP, qb = (q + 1) % NP;
+        double tx = fit->cb1[2 * qb] - fit->cb1[2 * qa], ty = fit->cb1[2 * qb + 1] - fit->cb1[2 * qa + 1];
+        double tl = hypot(tx, ty);
+        if (tl > 0) {
+            tg[2 * q] = tx / tl;
+            tg[2 * q + 1] = ty / tl;
+        }
+    }
+    for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
+        if (!fit->hits[k].inferred)
+            tg[2 * a] = tg[2 * a + 1] = 0; /* a feature point holds in both directions */
+    if (p.dffd.conformal == 0)
+        p.dffd.conformal = 0.1;
+    if (!(p.dffd.slide >= 1))
+        p.dffd.tangent = tg;
     fit->smooth_used = smooth0;
     double t4 = t3, t5 = t3, t6 = t3;
-    for (int attempt = 0; attempt < 4; attempt++) {
-        p.dffd.smooth = smooth0 * pow(10, attempt);
+    for (int attempt = 0; attempt < 6; attempt++) {
+        /* the first fallbacks let the feature points slide too, a little, then as much
+         * as the rest: the codes give way before the contour does */
+        p.dffd.smooth = smooth0 * pow(10, attempt > 2 ? attempt - 2 : 0);
         fit->smooth_used = p.dffd.smooth;
+        if ((attempt == 1 || attempt == 2) && p.dffd.tangent) {
+            double sl = p.dffd.slide > 0 ? p.dffd.slide : 0.01, w = attempt == 1 ? 0.1 : sl;
+            double len = sqrt((1 - w) / (1 - sl)); /* the metric along the tangent: 1 - (1 - sl) len^2 = w */
+            for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++) {
+                size_t qa = (a + NP - 1) % NP, qb = (a + 1) % NP;
+                double tx = fit->cb1[2 * qb] - fit->cb1[2 * qa], ty = fit->cb1[2 * qb + 1] - fit->cb1[2 * qa + 1];
+                double tl = hypot(tx, ty);
+                tg[2 * a] = tl > 0 ? len * tx / tl : 0;
+                tg[2 * a + 1] = tl > 0 ? len * ty / tl : 0;
+            }
+        }
         memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
                sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
         for (size_t q = 0; q < NP; q++) {
@@ -460,7 +499,11 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
         /* folded, or an element stretched twenty times past the template's worst (all
          * but folded): smoother; the last attempt stands */
-        if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect)
+        /* pinned codes that cost more than 1 % of the elements an error limit give way
+         * too: a mesh that CAE cannot use is worth less than a code a little off */
+        int spoilt = attempt == 0 && qa->error > qb->error + qa->count / 100;
+        if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect &&
+            !spoilt)
             break;
     }
     free_work(img, al, pts, duv, fx);

@@ -74,6 +74,8 @@ typedef struct mc_feature_hit {
     double uv[2];      /* aligned, model units */
     double confidence; /* 0 .. 1: agreement of the turning-angle profiles with the template's there */
     int pinned;        /* 1: placed by the user */
+    int inferred;      /* 1: the photo shows no corner for it (a hatchback's deck); placed by arc
+                          length between its neighbours, and free to slide in the morph */
 } mc_feature_hit;
 
 /** A user's pin: feature `name` at pixel (x, y). */
@@ -116,6 +118,15 @@ typedef struct mc_dffd_params {
                             relative to the constraints' */
     double ridge;        /* [1e-8] minimum-norm term */
     double fixed_weight; /* [100] weight of a fixed point's constraint relative to a target's */
+    const double *tangent; /* NULL, or one (u, v) per point: a unit vector lets the point slide
+                              along it (the target contour's direction there), its error along it
+                              weighted by slide; a zero vector holds the point in both directions */
+    double slide;          /* [0.01] with tangent: weight of the error along it, relative to across */
+    double conformal;      /* [0; the fit's default 0.1, negative for none] with tangent: weight of a
+                              term that keeps the map near conformal
+                              (the Cauchy-Riemann residuals of the displacement, cell by cell), so an
+                              element keeps its shape where the thin plate alone would let a squeeze
+                              in one direction go unresisted */
 } mc_dffd_params;
 
 /** Solves for in-plane control point displacements (the same for every layer along w,
@@ -123,9 +134,12 @@ typedef struct mc_dffd_params {
  *  it) that move `count` points (3-D, world) to their targets (u, v offsets in the view
  *  plane, model units), in the least-squares, minimum-norm sense with a smoothness
  *  regulariser, by a Cholesky solve (LAPACKE_dposv). fixed (may be NULL) marks points
- *  whose target is to stay put, weighted by fixed_weight. Adds the displacements to
- *  L->ctrl. *residual gets the largest remaining distance. MC_ERR_NUMERIC when the system
- *  is singular. */
+ *  whose target is to stay put, weighted by fixed_weight. With params->tangent, a point
+ *  may slide along its target contour: the map then spreads a change of length along
+ *  the contour as smoothly as it can, instead of following one parametrisation (u and v
+ *  are then solved together). Adds the displacements to L->ctrl. *residual gets the
+ *  largest remaining distance (across the contour, for a point that slides).
+ *  MC_ERR_NUMERIC when the system is singular. */
 mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_duv, const unsigned char *fixed,
                         size_t count, const mc_dffd_params *params, double *residual);
 

@@ -11,14 +11,17 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <cmocka.h>
 
 #include "../../common_studio.h"
 #include "mc/morph.h"
 #include "mc/templates.h"
 
-/* the level reached where the floor does not hold yet (hatchback, SUV, coupe) */
-static const double REACHED_CODE_PCT = 16, REACHED_GROWTH = 5;
+/* the level reached where the floor does not hold yet: the coupe's codes (its deck lid
+ * is a quarter of the sedan's, and the morph that puts the deck there folds, so the codes
+ * give way), the aspect growth of the hatchback, SUV and coupe */
+static const double REACHED_CODE_PCT = 4.5, REACHED_GROWTH = 4.5;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
@@ -242,12 +245,46 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
         mc_view_project(&c->prof.view, cen, uv);
         mc_similarity_invert(&c->fit.sim, uv, q);
         double e = 100 * hypot(q[0] - truth[k][0], q[1] - truth[k][1]) / Lpx;
+        if (getenv("FIT_DIAG")) {
+            long hf = -1;
+            for (size_t h = 0; h < c->prof.feature_count; h++)
+                if (!strcmp(c->prof.features[h].name, name))
+                    hf = (long)h;
+            const mc_feature_hit *hh = hf >= 0 ? &c->fit.hits[hf] : NULL;
+            fprintf(stderr, "  %-16s truth %7.1f %6.1f  hit %7.1f %6.1f (%5.2f %%)  morphed %7.1f %6.1f (%5.2f %%)\n", name,
+                    truth[k][0], truth[k][1], hh ? hh->xy[0] : NAN, hh ? hh->xy[1] : NAN,
+                    hh ? 100 * hypot(hh->xy[0] - truth[k][0], hh->xy[1] - truth[k][1]) / Lpx : NAN, q[0], q[1], e);
+        }
         if (e > out->code_pct) {
             out->code_pct = e;
             out->worst_code = name;
         }
     }
     size_t P = c->mesh.part_count;
+    if (getenv("FIT_DIAG")) {
+        double wa = 0;
+        size_t we = 0;
+        for (size_t e = 0; e < c->fit.morphed.elem_count; e++) {
+            mc_elem_quality eq;
+            if (mc_quality_elem(&c->fit.morphed, e, &eq) == MC_OK && eq.aspect > wa) {
+                wa = eq.aspect;
+                we = e;
+            }
+        }
+        mc_elem_quality e0;
+        mc_quality_elem(&c->mesh, we, &e0);
+        fprintf(stderr, "  worst element %zu part %lld aspect %.2f (was %.2f) nodes:", we,
+                (long long)c->mesh.elem_part[we], wa, e0.aspect);
+        for (size_t q = c->mesh.elem_start[we]; q < c->mesh.elem_start[we + 1]; q++) {
+            const double *x0 = c->mesh.xyz + 3 * c->mesh.conn[q], *x1 = c->fit.morphed.xyz + 3 * c->mesh.conn[q];
+            fprintf(stderr, " (%.0f %.0f %.0f -> %.0f %.0f %.0f)", x0[0], x0[1], x0[2], x1[0], x1[1], x1[2]);
+        }
+        fprintf(stderr, "\n");
+    }
+    if (getenv("FIT_DIAG"))
+        for (size_t q = 0; q < P; q++)
+            fprintf(stderr, "  part %lld aspect %.2f -> %.2f\n", (long long)c->fit.q_before[q].part,
+                    c->fit.q_before[q].max_aspect, c->fit.q_after[q].max_aspect);
     out->aspect_before = c->fit.q_before[P].max_aspect;
     out->aspect_after = c->fit.q_after[P].max_aspect;
     out->flat_dev = p->style == 4 ? 0 : flat_spread(&c->mesh, &c->fit.morphed);
@@ -302,11 +339,11 @@ static void sedan_onto_four_styles(void **state)
         print_message("%-9s worst code %.2f %% of length (floor 1.5 %%), worst aspect growth %.2fx (floor 1.5x)\n",
                       style_name[style], worst_code[style], worst_growth[style]);
     assert_true(worst_growth[0] <= 1.5);
-    assert_true(worst_code[0] <= 3.5);
-    for (int style = 1; style < 4; style++) {
-        assert_true(worst_code[style] <= REACHED_CODE_PCT);
+    for (int style = 0; style < 3; style++)
+        assert_true(worst_code[style] <= 1.5); /* the floor: sedan, hatchback, SUV */
+    assert_true(worst_code[3] <= REACHED_CODE_PCT);
+    for (int style = 1; style < 4; style++)
         assert_true(worst_growth[style] <= REACHED_GROWTH);
-    }
     ctx_free(&c);
 }
 
@@ -353,9 +390,10 @@ static void open_arches(void **state)
             fp.align.anchor_bottom = 1;
             fp.check_open_arches = 1;
             mc_status st = mc_fit_frame(&w.fit, r.xy, r.count, &fp);
+            print_message("%-9s %s: the wheeled template's tyre fit leaves %.3f of the radius, rise %.3f\n",
+                          style_name[style], open ? "open arches" : "with wheels",
+                          w.fit.wheel_rms[0] / w.fit.wheel_radius[0], w.fit.wheel_rise[0] / w.fit.wheel_radius[0]);
             assert_int_equal(st, open ? MC_ADJUSTED : MC_OK);
-            print_message("%-9s %s: the wheeled template's tyre fit leaves %.3f of the radius\n", style_name[style],
-                          open ? "open arches" : "with wheels", w.fit.wheel_rms[0] / w.fit.wheel_radius[0]);
             mc_contour_result_free(&r);
             studio_free(&f);
             if (open) {
@@ -482,6 +520,89 @@ static void spline_through_a_circle(void **state)
     assert_int_equal(mc_spline_closed_eval(pts, 2, s, 1, out), MC_ERR_INVALID_ARG);
 }
 
+/* Points on a circle pushed out onto a bigger circle, their targets wobbling along it:
+ * held in both directions the map follows the wobble; free to slide it reaches the bigger
+ * circle all the same and ignores the wobble (a smoother map); the near-conformal term
+ * keeps a small square's shape where the plain solve lets it shear. */
+static void dffd_slides_along_the_target(void **state)
+{
+    (void)state;
+    const double origin[3] = {0, 0, 0}, axis[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, size[3] = {1000, 1000, 200};
+    enum { NP = 240 };
+    double pts[3 * NP], duv[2 * NP], tan[2 * NP];
+    for (int q = 0; q < NP; q++) {
+        double a = 2 * M_PI * q / NP, wob = 0.15 * sin(7 * a); /* radians along the circle */
+        pts[3 * q] = 500 + 250 * cos(a);
+        pts[3 * q + 1] = 500 + 250 * sin(a);
+        pts[3 * q + 2] = 100;
+        duv[2 * q] = 500 + 300 * cos(a + wob) - pts[3 * q];
+        duv[2 * q + 1] = 500 + 300 * sin(a + wob) - pts[3 * q + 1];
+        tan[2 * q] = -sin(a + wob);
+        tan[2 * q + 1] = cos(a + wob);
+    }
+    double res_fixed, res_slide, wob_fixed = 0, wob_slide = 0, rad_slide = 0;
+    for (int slide = 0; slide < 2; slide++) {
+        mc_lattice L;
+        assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+        mc_dffd_params dp = {1e-3, 1e-10, 0, slide ? tan : NULL, 0.001, 0};
+        assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, slide ? &res_slide : &res_fixed), MC_OK);
+        for (int q = 0; q < NP; q++) {
+            double m[3];
+            mc_lattice_eval(&L, pts + 3 * q, m);
+            double a = 2 * M_PI * q / NP, am = atan2(m[1] - 500, m[0] - 500), d = remainder(am - a, 2 * M_PI);
+            if (slide) {
+                wob_slide = fmax(wob_slide, fabs(d));
+                rad_slide = fmax(rad_slide, fabs(hypot(m[0] - 500, m[1] - 500) - 300));
+            } else {
+                wob_fixed = fmax(wob_fixed, fabs(d));
+            }
+        }
+        mc_lattice_free(&L);
+    }
+    print_message("dffd: held, the map follows a wobble of %.3f rad (residual %.2f); sliding, %.3f rad "
+                  "(across residual %.2f, off the circle %.2f)\n",
+                  wob_fixed, res_fixed, wob_slide, res_slide, rad_slide);
+    assert_true(wob_fixed > 0.08);           /* held: the wobble is (mostly) followed */
+    assert_true(wob_slide < 0.3 * wob_fixed); /* sliding: it is not */
+    assert_true(rad_slide < 3 && res_slide < 3);
+    /* conformal: a square stretched by 2 along x at its top edge only; with the term, a
+     * small square in the middle keeps its aspect ratio nearer 1 */
+    double asp[2];
+    for (int c = 0; c < 2; c++) {
+        mc_lattice L;
+        assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+        enum { NQ = 200 };
+        double qp[3 * NQ], qd[2 * NQ], qt[2 * NQ];
+        for (int q = 0; q < NQ; q++) {
+            int side = q / 50;
+            double t = (q % 50) / 49.0, x = 0, y = 0;
+            if (side == 0) x = 200 + 600 * t, y = 200;
+            if (side == 1) x = 800, y = 200 + 600 * t;
+            if (side == 2) x = 800 - 600 * t, y = 800;
+            if (side == 3) x = 200, y = 800 - 600 * t;
+            qp[3 * q] = x;
+            qp[3 * q + 1] = y;
+            qp[3 * q + 2] = 100;
+            /* the top edge squeezed to a third of its length about the middle */
+            qd[2 * q] = side == 2 ? (500 + (x - 500) / 3) - x : 0;
+            qd[2 * q + 1] = 0;
+            qt[2 * q] = qt[2 * q + 1] = 0; /* held in both directions */
+        }
+        mc_dffd_params dp = {1e-3, 1e-10, 0, qt, 0.01, c ? 1.0 : 0};
+        double res;
+        assert_int_equal(mc_dffd_solve(&L, qp, qd, NULL, NQ, &dp, &res), MC_OK);
+        double p0[3] = {500, 650, 100}, px[3] = {510, 650, 100}, py[3] = {500, 660, 100}, m0[3], mx[3], my[3];
+        mc_lattice_eval(&L, p0, m0);
+        mc_lattice_eval(&L, px, mx);
+        mc_lattice_eval(&L, py, my);
+        double lx = hypot(mx[0] - m0[0], mx[1] - m0[1]), ly = hypot(my[0] - m0[0], my[1] - m0[1]);
+        asp[c] = fmax(lx, ly) / fmin(lx, ly);
+        mc_lattice_free(&L);
+    }
+    print_message("dffd: a square under a squeeze, aspect %.2f plain, %.2f near conformal\n", asp[0], asp[1]);
+    assert_true(asp[1] < asp[0] - 0.1);
+}
+
 static void dffd_reaches_a_reachable_target(void **state)
 {
     (void)state;
@@ -512,7 +633,7 @@ static void dffd_reaches_a_reachable_target(void **state)
         duv[2 * q] = m[0] - p[0];
         duv[2 * q + 1] = m[1] - p[1];
     }
-    mc_dffd_params dp = {1e-10, 1e-12, 0};
+    mc_dffd_params dp = {1e-10, 1e-12, 0, NULL, 0, 0};
     double res;
     assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res), MC_OK);
     assert_true(res < 1e-3);
@@ -626,6 +747,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(spline_through_a_circle),
         cmocka_unit_test(dffd_reaches_a_reachable_target),
+        cmocka_unit_test(dffd_slides_along_the_target),
         cmocka_unit_test(bad_input_is_refused),
         cmocka_unit_test(the_lattice_pair_is_the_fit),
         cmocka_unit_test(rigid_and_fixed_regions),
