@@ -645,7 +645,10 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 }
                 /* (one corner between two ends, a wheel arch's top, is no polygon) */
                 double rv = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, V) : -1;
-                double rw = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, W) : -1;
+                /* (the second start only when the first fits no better than a few px in a
+                 * thousand of the stretch) */
+                double rw = na >= 2 && !(rv >= 0 && rv < 1.5e-3 * len) ? corner_polygon_fit(uv, cum, n, P, s0, len, na, W)
+                                                                       : -1;
                 if (rw >= 0 && (rv < 0 || rw < rv)) {
                     rv = rw;
                     memcpy(V, W, na * sizeof V[0]);
