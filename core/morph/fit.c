@@ -29,8 +29,8 @@ void mc_fit_analyze_defaults(mc_analyze_options *o)
     memset(o, 0, sizeof *o);
     o->view = MC_VIEW_AUTO;
     o->up_axis = -1;
-    o->cb0.l = 20;
-    o->cb0.m = 8;
+    o->cb0.l = 28;
+    o->cb0.m = 10;
     o->cb0.n = 2;
     o->cb0.basis = MC_BASIS_BSPLINE;
     o->cb0.polygon_points = 480;
@@ -501,7 +501,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
          * but folded): smoother; the last attempt stands */
         /* pinned codes that cost more than 1 % of the elements an error limit give way
          * too: a mesh that CAE cannot use is worth less than a code a little off */
-        int spoilt = attempt == 0 && qa->error > qb->error + qa->count / 100;
+        int spoilt = attempt < 2 && qa->error > qb->error + qa->count / 100;
         if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect &&
             !spoilt)
             break;
