@@ -21,7 +21,7 @@
 /* the level reached where the floor does not hold yet: the coupe's codes (its deck lid
  * is a quarter of the sedan's, and the morph that puts the deck there folds, so the codes
  * give way), the aspect growth of the hatchback, SUV and coupe */
-static const double REACHED_CODE_PCT = 4.5, REACHED_GROWTH = 4.5;
+static const double REACHED_CODE_PCT = 3.0, REACHED_GROWTH = 3.5;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
