@@ -365,7 +365,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
      * with ten, a hundred and a thousand times the smoothness. The codes give way first,
      * then the contour: a smoother map that misses the contour by more is better than a
      * folded mesh */
-    double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 1e-3;
+    double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 2e-3;
     /* CB1's points between the feature points slide along CB1: the codes land where
      * they were found, and a segment that is shorter or longer than the template's is
      * squeezed or stretched as smoothly as the lattice can, not point for point */

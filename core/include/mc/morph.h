@@ -114,8 +114,8 @@ mc_status mc_cb1_build(const mc_template_profile *prof, const double *xy, size_t
 
 /** DFFD options; zero fields take the defaults. */
 typedef struct mc_dffd_params {
-    double smooth;       /* [1e-3] weight of the thin-plate regulariser on the control displacements,
-                            relative to the constraints' */
+    double smooth;       /* [1e-3; the fit starts from 2e-3] weight of the thin-plate regulariser on
+                            the control displacements, relative to the constraints' */
     double ridge;        /* [1e-8] minimum-norm term */
     double fixed_weight; /* [100] weight of a fixed point's constraint relative to a target's */
     const double *tangent; /* NULL, or one (u, v) per point: a unit vector lets the point slide
