@@ -502,6 +502,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
             cJSON_AddNumberToObject(o, "y_px", h->xy[1]);
             cJSON_AddNumberToObject(o, "confidence", h->confidence);
             cJSON_AddBoolToObject(o, "pinned", h->pinned);
+            cJSON_AddBoolToObject(o, "inferred", h->inferred); /* no corner of its own in the photo */
             cJSON_AddItemToArray(fe, o);
         }
         cJSON *dv = cJSON_AddArrayToObject(root, "deviation");

@@ -33,6 +33,8 @@ typedef struct fit_score {
     double flat_dev; /* largest spread across the width of nodes that shared (x, z) */
     double rotation_deg;
     int mirrored;
+    int inferred; /* codes marked inferred (no corner of their own in the photo) */
+    int deck_inferred;
 } fit_score;
 
 typedef struct tmpl_ctx {
@@ -260,6 +262,12 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
             out->worst_code = name;
         }
     }
+    out->inferred = out->deck_inferred = 0;
+    for (size_t h = 0; h < c->prof.feature_count; h++)
+        if (c->fit.hits[h].inferred) {
+            out->inferred++;
+            out->deck_inferred |= !strcmp(c->prof.features[h].name, "deck");
+        }
     size_t P = c->mesh.part_count;
     if (getenv("FIT_DIAG")) {
         double wa = 0;
@@ -271,6 +279,17 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
                 we = e;
             }
         }
+        double wq = 0, wt = 0;
+        for (size_t e = 0; e < c->fit.morphed.elem_count; e++) {
+            mc_elem_quality eq;
+            if (mc_quality_elem(&c->fit.morphed, e, &eq) == MC_OK) {
+                if (c->fit.morphed.elem_type[e] == MC_ELEM_TRIA3)
+                    wt = fmax(wt, eq.aspect);
+                else
+                    wq = fmax(wq, eq.aspect);
+            }
+        }
+        fprintf(stderr, "  worst quad %.2f, worst triangle %.2f\n", wq, wt);
         mc_elem_quality e0;
         mc_quality_elem(&c->mesh, we, &e0);
         fprintf(stderr, "  worst element %zu part %lld aspect %.2f (was %.2f) nodes:", we,
@@ -332,6 +351,10 @@ static void sedan_onto_four_styles(void **state)
                 assert_true(s.flat_dev < 1e-6);
                 assert_int_equal(s.mirrored, 0);          /* the generator's cars face left, as the template */
                 assert_true(fabs(s.rotation_deg) < 1e-9); /* no rotation unless asked */
+                /* a hatchback and an SUV have no deck corner: that code, and only that one,
+                 * is inferred */
+                assert_int_equal(s.inferred, style == 1 || style == 2);
+                assert_int_equal(s.deck_inferred, style == 1 || style == 2);
                 worst_code[style] = fmax(worst_code[style], s.code_pct);
                 worst_growth[style] = fmax(worst_growth[style], s.aspect_after / s.aspect_before);
             }
