@@ -280,16 +280,21 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
             }
         }
         double wq = 0, wt = 0;
+        size_t wqe = 0;
         for (size_t e = 0; e < c->fit.morphed.elem_count; e++) {
             mc_elem_quality eq;
             if (mc_quality_elem(&c->fit.morphed, e, &eq) == MC_OK) {
-                if (c->fit.morphed.elem_type[e] == MC_ELEM_TRIA3)
+                if (c->fit.morphed.elem_type[e] == MC_ELEM_TRIA3) {
                     wt = fmax(wt, eq.aspect);
-                else
-                    wq = fmax(wq, eq.aspect);
+                } else if (eq.aspect > wq) {
+                    wq = eq.aspect;
+                    wqe = e;
+                }
             }
         }
-        fprintf(stderr, "  worst quad %.2f, worst triangle %.2f\n", wq, wt);
+        const double *x0q = c->mesh.xyz + 3 * c->mesh.conn[c->mesh.elem_start[wqe]];
+        fprintf(stderr, "  worst quad %.2f (part %lld at %.0f %.0f %.0f), worst triangle %.2f\n", wq,
+                (long long)c->mesh.elem_part[wqe], x0q[0], x0q[1], x0q[2], wt);
         mc_elem_quality e0;
         mc_quality_elem(&c->mesh, we, &e0);
         fprintf(stderr, "  worst element %zu part %lld aspect %.2f (was %.2f) nodes:", we,
