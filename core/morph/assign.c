@@ -1,12 +1,15 @@
 /* Feature point assignment: each template code on the image contour. Sharp codes
  * (bumper corners, arch ends, a leaf's tip) anchor at the photo's corners near where
- * the box-normalised template has them; the codes between two anchors come from the
- * best polyline through that stretch (least squares, with the template's proportions
- * as a weak prior, a code whose corner the photo lacks left out and placed by arc
- * length); rounded corners then move to their half-turn point. Contour order is kept,
- * each hit gets a confidence, user pins override. Depends on mc/morph.h. */
+ * the box-normalised template has them. The codes between two anchors are the corners
+ * of the control polygon of a quadratic B-spline fitted to that stretch (started from
+ * the best polyline through it, with the template's proportions as a weak prior; a code
+ * whose corner the photo lacks is left out and placed by arc length), each at the
+ * half-turn point of its rounded corner; a single code between two anchors goes to its
+ * half-turn point on the contour itself. Contour order is kept, each hit gets a
+ * confidence, user pins override. Depends on mc/morph.h and LAPACKE. */
 #include "morph_internal.h"
 
+#include <lapacke.h>
 #include <math.h>
 #include <stdint.h>
 /* the tuning, measured on the generated studio cars (tests/core/morph/test_fit.c) */
@@ -165,40 +168,6 @@ static int polyline_fit(const double *uv, const double *cum, size_t n, double P,
     free(S);
     free(E);
     free(from);
-    return 0;
-}
-
-/* Solves the k x k symmetric positive definite system A x = b in place (Cholesky);
- * returns -1 when it is not positive definite. */
-static int spd_solve(double *A, double *b, size_t k)
-{
-    for (size_t j = 0; j < k; j++) {
-        double d = A[j * k + j];
-        for (size_t q = 0; q < j; q++)
-            d -= A[j * k + q] * A[j * k + q];
-        if (!(d > 0))
-            return -1;
-        d = sqrt(d);
-        A[j * k + j] = d;
-        for (size_t i = j + 1; i < k; i++) {
-            double v = A[i * k + j];
-            for (size_t q = 0; q < j; q++)
-                v -= A[i * k + q] * A[j * k + q];
-            A[i * k + j] = v / d;
-        }
-    }
-    for (size_t i = 0; i < k; i++) {
-        double v = b[i];
-        for (size_t q = 0; q < i; q++)
-            v -= A[i * k + q] * b[q];
-        b[i] = v / A[i * k + i];
-    }
-    for (size_t i = k; i-- > 0;) {
-        double v = b[i];
-        for (size_t q = i + 1; q < k; q++)
-            v -= A[q * k + i] * b[q];
-        b[i] = v / A[i * k + i];
-    }
     return 0;
 }
 
@@ -400,7 +369,7 @@ static double corner_polygon_fit(const double *uv, const double *cum, size_t n, 
             A[i * K2 + i] += damp;
             bb[i] += damp * D[2 + i / 2][i % 2];
         }
-        if (spd_solve(A, bb, K2)) {
+        if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)K2, 1, A, (lapack_int)K2, bb, 1) != 0) {
             rmsb = -1;
             break;
         }

@@ -267,6 +267,16 @@ static void fit_wheels(mc_fit *fit, const double *P0, size_t NP)
     }
 }
 
+/* CB1's direction at point q (closed polygon of NP points), scaled to len; zero where
+ * its neighbours coincide */
+static void cb1_tangent(const double *cb1, size_t NP, size_t q, double len, double t[2])
+{
+    size_t qa = (q + NP - 1) % NP, qb = (q + 1) % NP;
+    double tx = cb1[2 * qb] - cb1[2 * qa], ty = cb1[2 * qb + 1] - cb1[2 * qa + 1], tl = hypot(tx, ty);
+    t[0] = tl > 0 ? len * tx / tl : 0;
+    t[1] = tl > 0 ? len * ty / tl : 0;
+}
+
 /* the fit's per-frame work buffers */
 static void free_work(double *img, double *al, double *pts, double *duv, unsigned char *fx)
 {
@@ -371,15 +381,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
      * squeezed or stretched as smoothly as the lattice can, not point for point */
     double *tg = duv + 2 * (NP + nfix_used);
     memset(tg, 0, 2 * (NP + nfix_used) * sizeof *tg);
-    for (size_t q = 0; q < NP; q++) {
-        size_t qa = (q + NP - 1) % NP, qb = (q + 1) % NP;
-        double tx = fit->cb1[2 * qb] - fit->cb1[2 * qa], ty = fit->cb1[2 * qb + 1] - fit->cb1[2 * qa + 1];
-        double tl = hypot(tx, ty);
-        if (tl > 0) {
-            tg[2 * q] = tx / tl;
-            tg[2 * q + 1] = ty / tl;
-        }
-    }
+    for (size_t q = 0; q < NP; q++)
+        cb1_tangent(fit->cb1, NP, q, 1, tg + 2 * q);
     for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
         if (!fit->hits[k].inferred)
             tg[2 * a] = tg[2 * a + 1] = 0; /* a feature point holds in both directions */
@@ -397,13 +400,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         if ((attempt == 1 || attempt == 2) && p.dffd.tangent) {
             double sl = p.dffd.slide > 0 ? p.dffd.slide : 0.01, w = attempt == 1 ? 0.1 : sl;
             double len = sqrt((1 - w) / (1 - sl)); /* the metric along the tangent: 1 - (1 - sl) len^2 = w */
-            for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++) {
-                size_t qa = (a + NP - 1) % NP, qb = (a + 1) % NP;
-                double tx = fit->cb1[2 * qb] - fit->cb1[2 * qa], ty = fit->cb1[2 * qb + 1] - fit->cb1[2 * qa + 1];
-                double tl = hypot(tx, ty);
-                tg[2 * a] = tl > 0 ? len * tx / tl : 0;
-                tg[2 * a + 1] = tl > 0 ? len * ty / tl : 0;
-            }
+            for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
+                cb1_tangent(fit->cb1, NP, a, len, tg + 2 * a);
         }
         memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
                sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
