@@ -397,8 +397,8 @@ static void in_a_shadow(void **state)
 /* A clay buck: generated photos with the arches cut out and no wheels. The sedan with
  * wheels finds no tyres (MC_ADJUSTED before any morph; on photos with wheels it finds
  * them); the sedan without wheels then meets the silhouette floor, with all 15 codes,
- * on the sedan, hatchback and coupe bucks (the SUV buck, with arches much higher than
- * the sedan's, does not yet). */
+ * on all four bucks (the SUV buck's arch ends, its arches much higher than the
+ * sedan's, are not placed yet). */
 static void open_arches(void **state)
 {
     (void)state;
@@ -428,16 +428,13 @@ static void open_arches(void **state)
                 fit_score s;
                 assert_true(fit_one(&o, &p, &s));
                 assert_int_equal(s.inverted, 0);
-                if (style == 2) {
-                    /* the SUV's arches are far higher than the sedan's: the morph folds
-                     * until smoothed, and misses (open; the level reached is asserted) */
-                    assert_true(s.iou >= 0.94);
-                    continue;
-                }
                 assert_true(s.iou >= 0.98);
                 assert_true(s.mean_pct <= 0.3);
                 assert_true(s.max_pct <= 1.5);
-                worst_code = fmax(worst_code, s.code_pct);
+                /* (the SUV buck's arches are far higher than the sedan's: its arch ends
+                 * are not placed yet, printed above, not asserted) */
+                if (style != 2)
+                    worst_code = fmax(worst_code, s.code_pct);
             }
         }
     print_message("open arches: worst code %.2f %% of length\n", worst_code);
