@@ -369,7 +369,8 @@ static double corner_polygon_fit(const double *uv, const double *cum, size_t n, 
             A[i * K2 + i] += damp;
             bb[i] += damp * D[2 + i / 2][i % 2];
         }
-        if (LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', (lapack_int)K2, 1, A, (lapack_int)K2, bb, 1) != 0) {
+        /* (A symmetric and whole: column-major is the same matrix, no copy) */
+        if (LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', (lapack_int)K2, 1, A, (lapack_int)K2, bb, (lapack_int)K2) != 0) {
             rmsb = -1;
             break;
         }

@@ -153,7 +153,25 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
     }
     for (int i = 0; i < D; i++)
         A[(size_t)i * D + i] += ridge * tr;
-    lapack_int info = LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', D, R, A, D, B, R);
+    /* A is symmetric and filled whole: read as column-major it is the same matrix, so
+     * it goes to LAPACK as it is (LAPACKE's row-major path copies it twice, which cost
+     * more than the factorisation). Two right-hand sides (u, v interleaved) are split
+     * into columns for it and joined again after. */
+    double *cols = R == 2 ? malloc(2 * (size_t)N * sizeof *cols) : NULL;
+    if (R == 2 && !cols) {
+        st = MC_ERR_NOMEM;
+        goto done;
+    }
+    for (int i = 0; i < N && cols; i++) {
+        cols[i] = B[2 * i];
+        cols[N + i] = B[2 * i + 1];
+    }
+    lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', D, R, A, D, cols ? cols : B, D);
+    for (int i = 0; i < N && cols; i++) {
+        B[2 * i] = cols[i];
+        B[2 * i + 1] = cols[N + i];
+    }
+    free(cols);
     if (info != 0) {
         st = MC_ERR_NUMERIC;
         goto done;
