@@ -607,12 +607,16 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                  * proportions put them */
                 double W[32][2];
                 for (size_t q = 0; q < na; q++) {
-                    V[q][0] = uv[2 * vert[q]];
-                    V[q][1] = uv[2 * vert[q] + 1];
                     size_t iq = at_arc(cum, n, P, s0 + phi[q] * len);
                     W[q][0] = uv[2 * iq];
                     W[q][1] = uv[2 * iq + 1];
                 }
+                /* after a vertex was dropped, the last fit less that vertex is the start */
+                if (!(round > 0 && have_cp))
+                    for (size_t q = 0; q < na; q++) {
+                        V[q][0] = uv[2 * vert[q]];
+                        V[q][1] = uv[2 * vert[q] + 1];
+                    }
                 /* (one corner between two ends, a wheel arch's top, is no polygon) */
                 double rv = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, V) : -1;
                 /* (the second start only when the first fits no better than a few px in a
@@ -661,6 +665,12 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 if (wq == SIZE_MAX)
                     break;
                 dropped[wq] = 1;
+                if (have_cp) { /* the fitted polygon less the dropped vertex */
+                    size_t o = 0;
+                    for (size_t q = 0; q < na; q++)
+                        if (act[q] != wq)
+                            memcpy(V[o++], V[q], sizeof V[0]);
+                }
             }
             if (!ok)
                 continue;
