@@ -523,6 +523,8 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddNumberToObject(fit, "residual_mm", p->fit.residual * mm);
         cJSON_AddNumberToObject(fit, "residual_pct", 100 * p->fit.residual / L);
         cJSON_AddNumberToObject(fit, "dffd_smoothness", p->fit.smooth_used);
+        static const char *const eased[3] = {"held", "eased", "free"};
+        cJSON_AddStringToObject(fit, "codes", eased[p->fit.codes_eased < 0 || p->fit.codes_eased > 2 ? 0 : p->fit.codes_eased]);
         cJSON_AddStringToObject(root, "arches",
                                 p->open_arches ? "open (no tyres in the photo): the template's wheels are left out"
                                                : "with wheels");

@@ -209,8 +209,11 @@ static int run_job(const char *cmd, run_args *a)
                    qb->max_aspect, qa->max_aspect, qb->min_angle_deg, qa->min_angle_deg, qb->error, qa->error,
                    p.fit.inverted);
             printf("times: template %.0f ms, analysis %.0f ms, image %.0f ms, contour %.0f ms, fit %.0f ms, whole run "
-                   "%.0f ms; DFFD smoothness %g\n",
-                   p.ms_template, p.ms_analyze, t2 - t1, p.ms_contour, p.ms_fit, total, p.fit.smooth_used);
+                   "%.0f ms; DFFD smoothness %g, codes %s\n",
+                   p.ms_template, p.ms_analyze, t2 - t1, p.ms_contour, p.ms_fit, total, p.fit.smooth_used,
+                   p.fit.codes_eased == 0   ? "held"
+                   : p.fit.codes_eased == 1 ? "eased (slid a little: holding them spoilt the mesh)"
+                                            : "free (slid along the contour: holding them spoilt the mesh)");
             if (code)
                 printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph folds elements)\n",
                        a->dir);

@@ -397,6 +397,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
          * as the rest: the codes give way before the contour does */
         p.dffd.smooth = smooth0 * pow(10, attempt > 2 ? attempt - 2 : 0);
         fit->smooth_used = p.dffd.smooth;
+        fit->codes_eased = p.dffd.tangent ? (attempt < 2 ? attempt : 2) : 0;
         if ((attempt == 1 || attempt == 2) && p.dffd.tangent) {
             double sl = p.dffd.slide > 0 ? p.dffd.slide : 0.01, w = attempt == 1 ? 0.1 : sl;
             double len = sqrt((1 - w) / (1 - sl)); /* the metric along the tangent: 1 - (1 - sl) len^2 = w */

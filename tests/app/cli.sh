@@ -157,7 +157,8 @@ check "report.json: status ok, 13 features with confidence, deviations, quality,
   const r = JSON.parse(require("fs").readFileSync("run_sedan/report.json"));
   const ok = r.status === "ok" && r.features.length === 13 && r.features.every(f => f.confidence >= 0 && f.confidence <= 1)
     && r.deviation.length === 13 && r.quality.after.length === r.quality.before.length && r.times_ms.fit.dffd >= 0
-    && r.quality.inverted_by_morph === 0 && r.alignment.facing === "left";
+    && r.quality.inverted_by_morph === 0 && r.alignment.facing === "left"
+    && ["held", "eased", "free"].includes(r.fit.codes) && r.features.every(f => typeof f.inferred === "boolean");
   process.exit(ok ? 0 : 1)'
 "$M" template sedan -o tmpl.k >/dev/null
 check "the morphed deck differs from the template only in node coordinates" sh -c '

@@ -184,6 +184,9 @@ typedef struct mc_fit {
     double residual;            /* largest distance of the morphed CB0 polygon to CB1 */
     double smooth_used;         /* the DFFD smoothness of the result: raised tenfold (up to 1000x)
                                    while a morph folds elements */
+    int codes_eased;            /* 0: the feature codes held where they were found; 1: they slid a
+                                   little, 2: freely along the contour (a morph that held them
+                                   folded or spoilt the mesh) */
     double length;              /* the template contour's extent along u */
     int wheel_parts;            /* count of wheel_* parts (at most 8), moved rigidly */
     signed char *wheel_of_node; /* wheel (index into wheel_part_id) of each node, -1 for the body */

@@ -360,6 +360,8 @@ static void sedan_onto_four_styles(void **state)
                  * is inferred */
                 assert_int_equal(s.inferred, style == 1 || style == 2);
                 assert_int_equal(s.deck_inferred, style == 1 || style == 2);
+                if (style < 3) /* held where they were found (the coupe's give way) */
+                    assert_int_equal(c.fit.codes_eased, 0);
                 worst_code[style] = fmax(worst_code[style], s.code_pct);
                 worst_growth[style] = fmax(worst_growth[style], s.aspect_after / s.aspect_before);
             }
