@@ -226,7 +226,7 @@ static double foot_newton(const double (*D)[2], const double x[2], size_t j, dou
 static double corner_polygon_fit(const double *uv, const double *cum, size_t n, double P, double s0, double len,
                                  size_t k, double (*V)[2])
 {
-    enum { NS = 240, NT = 24, ROUNDS = 60 };
+    enum { NS = 160, NT = 24, ROUNDS = 60 };
     const double TANG = 0.001; /* weight of the error along the tangent: a little, for stability */
     const size_t K = k + 2;    /* pieces */
     double (*D)[2] = malloc((K + 2) * sizeof *D), (*X)[2] = malloc(NS * sizeof *X);
@@ -599,7 +599,9 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                         phi[na] = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT) / tl;
                         na++;
                     }
-                if (polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
+                /* after a vertex was dropped from a good control polygon, the last
+                 * polyline less that vertex stands (see below); else the best polyline */
+                if (!(round > 0 && have_cp) && polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
                     break;
                 ok = 1;
                 /* the control polygon, from two starts (the better fit kept): the
@@ -665,11 +667,13 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 if (wq == SIZE_MAX)
                     break;
                 dropped[wq] = 1;
-                if (have_cp) { /* the fitted polygon less the dropped vertex */
+                if (have_cp) { /* the fitted polygon and the polyline less the dropped vertex */
                     size_t o = 0;
                     for (size_t q = 0; q < na; q++)
-                        if (act[q] != wq)
-                            memcpy(V[o++], V[q], sizeof V[0]);
+                        if (act[q] != wq) {
+                            memcpy(V[o], V[q], sizeof V[0]);
+                            vert[o++] = vert[q];
+                        }
                 }
             }
             if (!ok)
