@@ -426,14 +426,19 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         double fs = im->w > 1600 ? 0.7 : 0.45;
         for (size_t k = 0; k < prof->feature_count; k++) {
             const mc_feature_hit *h = &p->fit.hits[k];
-            mc_rgb col = h->pinned ? (mc_rgb){200, 0, 200} : (mc_rgb){30, 70, 230};
+            /* pinned magenta, inferred (no corner of its own in the photo) grey */
+            mc_rgb col = h->pinned ? (mc_rgb){200, 0, 200} : h->inferred ? (mc_rgb){120, 120, 120} : (mc_rgb){30, 70, 230};
             mc_canvas_circle(cv, h->xy[0], h->xy[1], th + 3, col, 1);
             char label[128];
-            snprintf(label, sizeof label, "%s %.2f", prof->features[k].name, h->confidence);
+            if (h->inferred)
+                snprintf(label, sizeof label, "%s (inferred)", prof->features[k].name);
+            else
+                snprintf(label, sizeof label, "%s %.2f", prof->features[k].name, h->confidence);
             mc_canvas_text(cv, h->xy[0] + 6, h->xy[1] - 6, label, fs, col);
         }
         char legend[400];
-        snprintf(legend, sizeof legend, "green: photo contour   red: morphed %s   blue: feature points (confidence)",
+        snprintf(legend, sizeof legend,
+                 "green: photo contour   red: morphed %s   blue: feature points (confidence), grey: inferred",
                  p->template_name);
         mc_canvas_text(cv, 12, im->h - 14, legend, fs, (mc_rgb){40, 40, 40});
         snprintf(path, sizeof path, "%s/overlay.png", dir);
