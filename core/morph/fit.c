@@ -369,8 +369,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     }
     /* DFFD: CB0's polygon onto CB1, fixed nodes stay, kept near conformal (elements keep
      * their shape where they can). A morph that folds elements (or nearly: an aspect
-     * ratio twenty times the template's worst; or, with the codes held, more than 1 % of
-     * the elements past an error limit) is solved again: first with the feature
+     * ratio twenty times the template's worst; or, with the codes held or eased, more
+     * than 1 % of the elements past an error limit) is solved again: first with the feature
      * points free to slide a little along the contour, then as freely as the rest, then
      * with ten, a hundred and a thousand times the smoothness. The codes give way first,
      * then the contour: a smoother map that misses the contour by more is better than a
@@ -402,7 +402,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             double sl = p.dffd.slide > 0 ? p.dffd.slide : 0.01, w = attempt == 1 ? 0.1 : sl;
             double len = sqrt((1 - w) / (1 - sl)); /* the metric along the tangent: 1 - (1 - sl) len^2 = w */
             for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
-                cb1_tangent(fit->cb1, NP, a, len, tg + 2 * a);
+                if (!fit->hits[k].inferred) /* (an inferred code slides freely from the start) */
+                    cb1_tangent(fit->cb1, NP, a, len, tg + 2 * a);
         }
         memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl,
                sizeof(double) * 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n);
@@ -497,8 +498,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             break;
         const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
         /* folded, or an element stretched twenty times past the template's worst (all
-         * but folded): smoother; the last attempt stands */
-        /* pinned codes that cost more than 1 % of the elements an error limit give way
+         * but folded): try again, the last attempt stands. While the codes are held or
+         * eased, one that costs more than 1 % of the elements an error limit gives way
          * too: a mesh that CAE cannot use is worth less than a code a little off */
         int spoilt = attempt < 2 && qa->error > qb->error + qa->count / 100;
         if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect &&
