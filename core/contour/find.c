@@ -217,6 +217,151 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
     return removed;
 }
 
+/* A highlight band as bright as the backdrop, where it meets the outline, takes a
+ * sliver of the body out of the mask: the mask's edge dips under the outline, down to
+ * the band's lower edge. Seen from outside, the backdrop is smooth and the first sharp
+ * edge is the outline, however faint. So each column (dir 0, from the top) or row
+ * (dir 1 from the left, 2 from the right, over the object's upper half only: a
+ * shadow lies on the floor) is marched in from a little outside the mask's convex
+ * hull. Where the first peak of the colour gradient (smoothed working channels) at
+ * g_min or more is sharp (under 0.7 of it 2 px before: no soft shadow's), lies 3 px
+ * or more outside the mask, in a line under the hull, and 3 such lines or more agree
+ * to 2 px, the mask is filled in from that edge. On either side, where the faint edge
+ * runs into the band's, the fill goes on from where the gradient first reaches g_min,
+ * 4 lines, and up to 16 while that is 3 px or more out. filled (w * h, zeroed by the
+ * caller) marks what lies 3 px or more inside a new edge (2 in those side lines), the
+ * band's edge included, so the snake and the polish do not go back to it. ytop, ypk,
+ * ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles. Returns the pixels added. */
+static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, float g_min, int dir, int *ytop, int *ypk,
+                           int *ycr, double *hull, unsigned char *filled)
+{
+    const int W = wc[0].w, H = wc[0].h;
+    /* x runs along the side, y into the object: the top (dir 0), the left (1), the right (2) */
+    const int w = dir ? H : W, h = dir ? W : H;
+    /* the sides only over the object's upper half: a shadow lies on the floor below */
+    int u_end = w;
+    if (dir) {
+        int y0 = -1, y1 = -1;
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++)
+                if (mask[(size_t)y * W + x]) {
+                    if (y0 < 0)
+                        y0 = y;
+                    y1 = y;
+                    break;
+                }
+        u_end = y0 < 0 ? 0 : y0 + (y1 - y0) / 2;
+    }
+#define IDX(x, y) (dir == 0 ? (size_t)(y) * W + (x) : dir == 1 ? (size_t)(x) * W + (y) : (size_t)(x) * W + (W - 1 - (y)))
+    int nh = 0;
+    for (int x = 0; x < w; x++) {
+        ytop[x] = -1;
+        if (x >= u_end)
+            continue;
+        for (int y = 0; y < h; y++)
+            if (mask[IDX(x, y)]) {
+                ytop[x] = y;
+                break;
+            }
+        if (ytop[x] < 0)
+            continue;
+        /* the upper hull (smaller y is up), Andrew's monotone chain over x */
+        double px = x, py = ytop[x];
+        while (nh >= 2) {
+            double ax = hull[2 * (nh - 2)], ay = hull[2 * (nh - 2) + 1], bx = hull[2 * (nh - 1)],
+                   by = hull[2 * (nh - 1) + 1];
+            if ((bx - ax) * (py - ay) - (by - ay) * (px - ax) <= 0)
+                nh--;
+            else
+                break;
+        }
+        hull[2 * nh] = px;
+        hull[2 * nh + 1] = py;
+        nh++;
+    }
+    const float g2 = g_min * g_min;
+    int k = 0;
+    for (int x = 0; x < w; x++) {
+        ypk[x] = ycr[x] = -1;
+        if (ytop[x] < 0 || x < 1 || x >= w - 1)
+            continue;
+        while (k + 1 < nh && hull[2 * (k + 1)] < x)
+            k++;
+        double yh = ytop[x];
+        if (k + 1 < nh && hull[2 * k] <= x) {
+            double t = (x - hull[2 * k]) / (hull[2 * (k + 1)] - hull[2 * k]);
+            yh = hull[2 * k + 1] + t * (hull[2 * (k + 1) + 1] - hull[2 * k + 1]);
+        }
+        int in_pocket = ytop[x] - yh >= 1.5;
+        if (yh > ytop[x])
+            yh = ytop[x];
+        /* from a little above the hull: the outline can bulge over a chord */
+        float prev = 0, prev2 = 0;
+        int y0 = (int)floor(yh) - 6 > 1 ? (int)floor(yh) - 6 : 1;
+        for (int y = y0; y < ytop[x] - 1 && y < h - 2; y++) {
+            float a = 0, b = 0;
+            for (int c = 0; c < nc; c++) {
+                const float *d = wc[c].data; /* stride W */
+                float gx = 0.5f * (d[IDX(x + 1, y)] - d[IDX(x - 1, y)]);
+                float gy = 0.5f * (d[IDX(x, y + 1)] - d[IDX(x, y - 1)]);
+                float gxn = 0.5f * (d[IDX(x + 1, y + 1)] - d[IDX(x - 1, y + 1)]);
+                float gyn = 0.5f * (d[IDX(x, y + 2)] - d[IDX(x, y)]);
+                a += gx * gx + gy * gy;
+                b += gxn * gxn + gyn * gyn;
+            }
+            if (a >= g2 && ycr[x] < 0)
+                ycr[x] = y;
+            if (a >= g2 && a >= prev && a >= b) {
+                /* a sharp edge, not a soft shadow's: the gradient 2 px before is under
+                 * 0.7 of the peak's */
+                if (in_pocket && y >= y0 + 2 && prev2 <= 0.5f * a)
+                    ypk[x] = y;
+                break;
+            }
+            prev2 = prev;
+            prev = a;
+        }
+    }
+    size_t added = 0;
+    for (int x = 0; x < w;) {
+        if (ypk[x] < 0 || ytop[x] - ypk[x] < 3) {
+            x++;
+            continue;
+        }
+        int e = x + 1, s = x;
+        while (e < w && ypk[e] >= 0 && ytop[e] - ypk[e] >= 3 && abs(ypk[e] - ypk[e - 1]) <= 2)
+            e++;
+        if (e - x < 3) {
+            x = e;
+            continue;
+        }
+        const int s0 = s, e0 = e;
+        int last = ypk[s0];
+        while (s > 0 && s > s0 - 4 && ycr[s - 1] >= 0 && abs(ycr[s - 1] - last) <= 2)
+            last = ycr[--s];
+        while (s > 0 && s > s0 - 16 && ycr[s - 1] >= 0 && abs(ycr[s - 1] - last) <= 2 && ytop[s - 1] - ycr[s - 1] >= 3)
+            last = ycr[--s];
+        last = ypk[e0 - 1];
+        while (e < w && e < e0 + 4 && ycr[e] >= 0 && abs(ycr[e] - last) <= 2)
+            last = ycr[e++];
+        while (e < w && e < e0 + 16 && ycr[e] >= 0 && abs(ycr[e] - last) <= 2 && ytop[e] - ycr[e] >= 3)
+            last = ycr[e++];
+        for (int i = s; i < e; i++) {
+            int y1 = i >= s0 && i < e0 ? ypk[i] : ycr[i];
+            for (int y = y1; y < ytop[i]; y++) {
+                mask[IDX(i, y)] = 1;
+                added++;
+            }
+            /* under the new top, down to the band's edge and past it, all is inside */
+            for (int y = y1 + (i >= s0 && i < e0 ? 3 : 2); y <= ytop[i] + 2 && y < h; y++)
+                filled[IDX(i, y)] = 1;
+        }
+        x = e;
+    }
+    return added;
+#undef IDX
+}
+
 /* Edges deep inside the object (a hub, a highlight band, a panel line) are not its
  * outline, but near a weak stretch of the outline (a dark tyre on its own shadow)
  * their field can pull the snake in. With a mask that follows the outline to a few
@@ -396,11 +541,13 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     /* the large buffers come from one workspace block */
     mc_contour_workspace local = {NULL, 0}, *ws = ws_in ? ws_in : &local;
     size_t need = 64 * 12 + sizeof(float) * n * (size_t)(2 * nc + 5) + 3 * n + sizeof(int) * 2 * n +
-                  sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 2 * N + sizeof(float) * N * (size_t)nc +
+                  sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 3 * N + sizeof(float) * N * (size_t)nc +
                   sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w);
     double *poly = NULL, *res = NULL;
     int smoothed = 0;   /* the working channels carry their Gaussian already */
     int mask_close = 1; /* the mask follows the outline to a pixel or two (alpha, studio) */
+    float g_pocket = 0; /* the colour gradient that counts as an edge in a top pocket */
+    int pocket = 0;     /* mtmp marks the band's edge under a filled pocket */
     if (ws->cap < need) {
         free(ws->mem);
         ws->mem = malloc(need);
@@ -416,7 +563,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     unsigned char *mcopy = carve(&wp, n), *mtmp = carve(&wp, n);
     int *iscratch = carve(&wp, sizeof(int) * 2 * n);
     float *gs = carve(&wp, sizeof(float) * mc_gvf_scratch_size(w, h));
-    float *full = carve(&wp, sizeof(float) * 2 * N);
+    float *full = carve(&wp, sizeof(float) * 3 * N);
     float *accw = carve(&wp, sizeof(float) * N * (size_t)nc);
     float *rowtab = carve(&wp, sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w)); /* backdrop model */
     mc_plane wc[4], wb[4], f = {w, h, (size_t)w, buf + 2 * nc * n}, D = {w, h, (size_t)w, buf + (2 * nc + 1) * n},
@@ -559,6 +706,24 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
         smoothed = 1;
+        {
+            /* the backdrop's gradient level: the median over the border, smoothed */
+            size_t m = 0;
+            for (int y = 1; y < h - 1; y++)
+                for (int x = 1; x < w - 1; x++)
+                    if (x < bw || y < mh || x >= w - bw || y >= h - mh) {
+                        float a = 0;
+                        for (int c = 0; c < nc; c++) {
+                            const float *d = wc[c].data;
+                            float gx = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
+                            float gy = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
+                            a += gx * gx + gy * gy;
+                        }
+                        scratch[m++] = sqrtf(a);
+                    }
+            float gmed = m ? select_kth(scratch, m, m / 2) : 0;
+            g_pocket = 8 * gmed > 0.01f ? 8 * gmed : 0.01f;
+        }
         /* a backdrop that the model fits to a few percent (a studio's, not a rock wall
          * or a street) gives a mask that follows the outline closely */
         mask_close = noise < 0.03f;
@@ -599,6 +764,17 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         } else
             memcpy(mask, mcopy, n);
     }
+    if (!out->from_alpha && !p.keep_shadow && mask_close) {
+        size_t L = (size_t)(w > h ? w : h);
+        int *yt = iscratch, *ypk = iscratch + L, *ycr = iscratch + 2 * L;
+        double *hb = (double *)(void *)(iscratch + 4 * L);
+        memset(mtmp, 0, n);
+        size_t add = 0;
+        for (int dir = 0; dir < 3; dir++)
+            add += fill_pockets(mask, wc, nc, g_pocket, dir, yt, ypk, ycr, hb, mtmp);
+        pocket = add > 0;
+        area += add;
+    }
     out->area_frac = (double)area / n;
     if (out->area_frac < p.min_area_frac) {
         st = MC_ERR_NUMERIC;
@@ -619,6 +795,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
     mc_edge_map(wc, nc, &f);
+    if (pocket) /* the band's lower edge under a filled pocket is not the outline */
+        for (size_t i = 0; i < n; i++)
+            if (mtmp[i])
+                f.data[i] = 0;
     if (opened) /* the protrusion's edges are not the outline's */
         for (size_t i = 0; i < n; i++)
             if (D.data[i] > 0.5f)
@@ -702,7 +882,19 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                        sizeof(float) * (size_t)rw);
             mc_plane_gaussian(&fc[c], p.polish_sigma_px, cs);
         }
-        mc_edge_map(fc, nc, &E);
+        /* the structure tensor (cs is free once the channels are smoothed) */
+        mc_plane T[3] = {E, {rw, rh, (size_t)rw, cs}, {rw, rh, (size_t)rw, cs + RN}};
+        mc_edge_tensor(fc, nc, T);
+        if (pocket) /* as at working resolution: no band edge under a filled pocket */
+            for (int y = 0; y < rh; y++) {
+                int yw = (int)floor((y + ry0 + 0.5) / sy);
+                for (int x = 0; x < rw; x++) {
+                    int xw = (int)floor((x + rx0 + 0.5) / sx);
+                    if (xw >= 0 && yw >= 0 && xw < w && yw < h && mtmp[(size_t)yw * w + xw])
+                        for (int k = 0; k < 3; k++)
+                            T[k].data[(size_t)y * rw + x] = 0;
+                }
+            }
         for (size_t i = 0; i < np; i++) { /* into the box's coordinates and back after */
             poly[2 * i] -= rx0;
             poly[2 * i + 1] -= ry0;
@@ -718,7 +910,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         /* passes of shrinking reach: points can walk into a corner the snake rounded */
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
-            mc_contour_polish(&E, res, nr, reach);
+            mc_contour_polish_tensor(T, res, nr, reach);
         nr = cut_loops(res, nr, 40);
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;

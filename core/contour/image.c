@@ -203,3 +203,35 @@ mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
     }
     return mc_plane_normalize(out);
 }
+
+mc_status mc_edge_tensor(const mc_plane *ch, int nc, mc_plane out[3])
+{
+    if (!ch || nc < 1 || nc > 8 || !out || !out[0].data || !out[1].data || !out[2].data)
+        return MC_ERR_INVALID_ARG;
+    int w = out[0].w, h = out[0].h;
+    for (int k = 1; k < 3; k++)
+        if (out[k].w != w || out[k].h != h)
+            return MC_ERR_INVALID_ARG;
+    for (int c = 0; c < nc; c++)
+        if (ch[c].w != w || ch[c].h != h || !ch[c].data)
+            return MC_ERR_INVALID_ARG;
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < h; y++) {
+        int ym = y > 0 ? y - 1 : (h > 1 ? 1 : 0), yp = y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0);
+        for (int x = 0; x < w; x++) {
+            int xm = x > 0 ? x - 1 : (w > 1 ? 1 : 0), xp = x + 1 < w ? x + 1 : (w > 1 ? w - 2 : 0);
+            float gxx = 0, gyy = 0, gxy = 0;
+            for (int c = 0; c < nc; c++) {
+                float gx = 0.5f * (PX(&ch[c], xp, y) - PX(&ch[c], xm, y));
+                float gy = 0.5f * (PX(&ch[c], x, yp) - PX(&ch[c], x, ym));
+                gxx += gx * gx;
+                gyy += gy * gy;
+                gxy += gx * gy;
+            }
+            PX(&out[0], x, y) = gxx;
+            PX(&out[1], x, y) = gyy;
+            PX(&out[2], x, y) = gxy;
+        }
+    }
+    return MC_OK;
+}

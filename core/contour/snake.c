@@ -380,9 +380,9 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     return st;
 }
 
-mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach)
+static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t n, double reach)
 {
-    if (!e || !xy || n < 5 || !(reach > 0))
+    if ((!e && !t) || !xy || n < 5 || !(reach > 0))
         return MC_ERR_INVALID_ARG;
     double *off = malloc(n * sizeof *off), *med = malloc(n * sizeof *med);
     unsigned char *ok = malloc(n);
@@ -404,7 +404,10 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
         int bk = 0;
         float prof[257];
         for (int k = -ns; k <= ns && k + ns < 257; k++) {
-            float s = sample(e, xy[2 * i] + k * step * nx, xy[2 * i + 1] + k * step * ny);
+            double px = xy[2 * i] + k * step * nx, py = xy[2 * i + 1] + k * step * ny;
+            float s = e ? sample(e, px, py)
+                        : (float)(nx * nx * sample(&t[0], px, py) + ny * ny * sample(&t[1], px, py) +
+                                  2 * nx * ny * sample(&t[2], px, py));
             prof[k + ns] = s;
             mean += s;
             if (s > best) {
@@ -437,11 +440,12 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
         off[i] = (bk + t) * step;
         ok[i] = 1;
     }
-    /* a 5-point median of the offsets: one noisy pixel cannot pull a point away */
+    /* a 7-point median of the offsets: a noisy pixel, or two or three points caught
+     * on a highlight band's edge, cannot pull the contour away */
     for (size_t i = 0; i < n; i++) {
-        double w[5];
+        double w[9];
         int m = 0;
-        for (int d = -2; d <= 2; d++) {
+        for (int d = -3; d <= 3; d++) {
             size_t j = (i + n + (size_t)(d + (int)n)) % n;
             if (ok[j])
                 w[m++] = off[j];
@@ -473,4 +477,17 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
     memcpy(xy, nxy, 2 * n * sizeof *nxy);
     free(nxy); free(off); free(med); free(ok);
     return MC_OK;
+}
+
+mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach)
+{
+    return e ? polish(e, NULL, xy, n, reach) : MC_ERR_INVALID_ARG;
+}
+
+mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach)
+{
+    if (!t || !t[0].data || !t[1].data || !t[2].data || t[1].w != t[0].w || t[2].w != t[0].w || t[1].h != t[0].h ||
+        t[2].h != t[0].h)
+        return MC_ERR_INVALID_ARG;
+    return polish(NULL, t, xy, n, reach);
 }

@@ -35,6 +35,11 @@ mc_status mc_plane_gaussian(mc_plane *p, double sigma_px, float *scratch);
  *  flat (f is then all zero). */
 mc_status mc_edge_map(const mc_plane *channels, int channel_count, mc_plane *out);
 
+/** The colour structure tensor: out[0] = sum over the channels of I_x^2, out[1] of
+ *  I_y^2, out[2] of I_x I_y (central differences, mirrored border, not normalised).
+ *  n^T T n is the edge strength across a direction n. */
+mc_status mc_edge_tensor(const mc_plane *channels, int channel_count, mc_plane out[3]);
+
 /** Normalises f in place to [0, 1] ((f - min) / (max - min)); MC_ADJUSTED if flat. */
 mc_status mc_plane_normalize(mc_plane *f);
 
@@ -138,9 +143,14 @@ mc_status mc_polygon_resample(const double *xy, size_t n, double spacing, double
 
 /** Subpixel polish: moves each point along its normal, within +-reach_px, to the
  *  parabola-fitted maximum of the edge strength e (e.g. |grad I|^2 of the full-
- *  resolution image), then smooths the offsets with a 5-point median so one noisy
+ *  resolution image), then smooths the offsets with a 7-point median so one noisy
  *  pixel cannot pull a point away. Points with no clear maximum stay. */
 mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach_px);
+
+/** The same polish on the edge strength across each point's normal n, n^T T n of the
+ *  structure tensor t (mc_edge_tensor): an edge that runs across the outline (a
+ *  highlight band's, where the band meets it) does not pull a point along itself. */
+mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach_px);
 
 /* ---- the whole step: frame to contour ---- */
 

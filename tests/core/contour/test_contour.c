@@ -3,9 +3,10 @@
  * percentile < 1 px, max < 3 px) on clay, grey and dark bodies of four styles for
  * several seeds, and on leaves (a green blade, plan view), without and with a soft
  * shadow under the body and a specular band across it. With both, a grey body whose
- * band runs along its outline at the backdrop's own brightness meets the mean and 95th
- * percentile but can lose that stretch of outline (recorded in the issue note, not
- * hidden here). Every contour is a simple polygon (no knot). A thin antenna is in the
+ * band meets its outline at the backdrop's own brightness meets the mean and 95th
+ * percentile; its max is asserted at the level reached, GREY_BAND_MAX_PX, not at the
+ * floor: where the faint outline runs into the band's edge a few points still land
+ * 3-4 px off on some seeds (recorded in the issue note, not hidden here). Every contour is a simple polygon (no knot). A thin antenna is in the
  * contour unless a minimum width cuts it off. Bad frames: blank, noise only, an object
  * touching the border, a cut-out with alpha. */
 #include <setjmp.h>
@@ -15,6 +16,10 @@
 #include <cmocka.h>
 
 #include "../../common_studio.h"
+
+/* the grey body's band where it meets the outline: the level reached (was 15 px
+ * before the pocket fill), above the 3 px floor */
+#define GREY_BAND_MAX_PX 4.5
 
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
@@ -153,6 +158,8 @@ static void soft_shadow(void **state)
                 assert_true(sc.p95 < 1.0);
                 if (colour != 1)
                     assert_true(sc.max < 3.0);
+                else /* the level reached, not the floor (see the header) */
+                    assert_true(sc.max < GREY_BAND_MAX_PX);
             }
         }
     /* a grey body in its shadow, no band */
