@@ -499,9 +499,10 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
         const mc_quality_summary *qa = &fit->q_after[T->part_count], *qb = &fit->q_before[T->part_count];
         /* folded, or an element stretched twenty times past the template's worst (all
          * but folded): try again, the last attempt stands. While the codes are held or
-         * eased, one that costs more than 1 % of the elements an error limit gives way
+         * eased, one that costs more than 1 % of the elements an error limit, or
+         * stretches an element past 3.5 times the template's worst aspect, gives way
          * too: a mesh that CAE cannot use is worth less than a code a little off */
-        int spoilt = attempt < 2 && qa->error > qb->error + qa->count / 100;
+        int spoilt = (attempt < 2 && qa->error > qb->error + qa->count / 100) || qa->max_aspect > 3.5 * qb->max_aspect;
         if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect &&
             !spoilt)
             break;
