@@ -227,10 +227,10 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
  * g_min or more is sharp (under 0.7 of it 2 px before: no soft shadow's), lies 3 px
  * or more outside the mask, in a line under the hull, and 3 such lines or more agree
  * to 2 px, the mask is filled in from that edge. On either side, where the faint edge
- * runs into the band's, the fill goes on from where the gradient first reaches g_min,
- * 4 lines, and up to 16 while that is 3 px or more out. filled (w * h, zeroed by the
- * caller) marks what lies 3 px or more inside a new edge (2 in those side lines), the
- * band's edge included, so the snake and the polish do not go back to it. ytop, ypk,
+ * runs into the band's, the fill goes on from 1 px inside where the gradient first
+ * reaches g_min, 4 lines, and up to 16 while that is 3 px or more out. filled (w * h,
+ * zeroed by the caller) marks what lies 3 px or more inside a new edge (1 in those side
+ * lines), the band's edge included, so the snake and the polish do not go back to it. ytop, ypk,
  * ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles. Returns the pixels added. */
 static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, float g_min, int dir, int *ytop, int *ypk,
                            int *ycr, double *hull, unsigned char *filled)
@@ -347,13 +347,13 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
         while (e < w && e < e0 + 16 && ycr[e] >= 0 && abs(ycr[e] - last) <= 2 && ytop[e] - ycr[e] >= 3)
             last = ycr[e++];
         for (int i = s; i < e; i++) {
-            int y1 = i >= s0 && i < e0 ? ypk[i] : ycr[i];
+            int y1 = i >= s0 && i < e0 ? ypk[i] : ycr[i] + 1;
             for (int y = y1; y < ytop[i]; y++) {
                 mask[IDX(i, y)] = 1;
                 added++;
             }
             /* under the new top, down to the band's edge and past it, all is inside */
-            for (int y = y1 + (i >= s0 && i < e0 ? 3 : 2); y <= ytop[i] + 2 && y < h; y++)
+            for (int y = y1 + (i >= s0 && i < e0 ? 3 : 1); y <= ytop[i] + 2 && y < h; y++)
                 filled[IDX(i, y)] = 1;
         }
         x = e;
