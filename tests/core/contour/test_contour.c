@@ -6,8 +6,9 @@
  * band meets its outline at the backdrop's own brightness meets the mean and 95th
  * percentile; its max is asserted at the level reached, GREY_BAND_MAX_PX, not at the
  * floor: where the faint outline runs into the band's edge a few points still land
- * 3.0-3.4 px off on some seeds (recorded in the issue note, not hidden here). Every contour is a simple polygon (no knot). A thin antenna is in the
- * contour unless a minimum width cuts it off. Bad frames: blank, noise only, an object
+ * 3.0-3.4 px off on some seeds (recorded in the issue note, not hidden here). Every
+ * contour is a simple polygon (no knot). A thin antenna is in the contour unless a
+ * minimum width cuts it off. Bad frames: blank, noise only, an object
  * touching the border, a cut-out with alpha. */
 #include <setjmp.h>
 #include <stdarg.h>
