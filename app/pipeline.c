@@ -374,6 +374,16 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         snprintf(path, sizeof path, "%s/%s", dir, deck_name);
         st = mc_save_mesh(path, M, p->builtin || p->open_arches ? NULL : &p->tmpl, NULL, msg, cap);
     }
+    if (!good) {
+        /* a model a previous run left in DIR is not this run's: it goes, so that the
+         * folder never pairs this report with another photo's model */
+        const char *stale[] = {"model.glb", deck_name, "cb1.json"};
+        for (int k = 0; k < 3; k++) {
+            snprintf(path, sizeof path, "%s/%s", dir, stale[k]);
+            if (remove(path) == 0)
+                p->stale_removed++;
+        }
+    }
     /* contour.csv */
     if (!st) {
         char *text = NULL;

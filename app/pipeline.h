@@ -34,6 +34,7 @@ typedef struct mc_pipeline {
     mc_pipeline_options opt;
     double ms_template, ms_analyze, ms_contour, ms_fit; /* the last call of each */
     mc_status fit_status; /* of the last frame: MC_OK, or MC_ERR_NUMERIC for an inverted element */
+    int stale_removed;    /* files of a previous run that mc_pipeline_write took out of DIR */
     /* the template without its wheels, for a photo with open arches (a clay buck): built
      * when first needed; after a frame that found no tyres it is swapped in as the
      * template (tmpl, prof, fit), and `open_arches` says so */

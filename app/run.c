@@ -26,7 +26,7 @@ static const char *run_help =
     "lattice pair, for 'morphcam deform') and report.json (times per stage, feature points with\n"
     "confidence, deviation per segment in mm and %% of length, element quality before and after).\n"
     "A morph that inverts an element is a failure (exit 1): only the report, contour and overlay are\n"
-    "written.\n\n"
+    "written, and a model or cb1.json a previous run left in DIR is removed.\n\n"
     "options:\n"
     "  --scale length|wheelbase|calib|free   keep the template's length (default), its wheelbase (the\n"
     "                          arch codes), true size (--mm-per-px), or the best-fitting size\n"
@@ -215,8 +215,8 @@ static int run_job(const char *cmd, run_args *a)
                    : p.fit.codes_eased == 1 ? "eased (slid a little: holding them spoilt the mesh)"
                                             : "free (slid along the contour: holding them spoilt the mesh)");
             if (code)
-                printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph folds elements)\n",
-                       a->dir);
+                printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph folds elements%s)\n",
+                       a->dir, p.stale_removed ? "; a previous run's model there was removed" : "");
             else
                 printf("wrote %s/: model.glb, %s, cb1.json, contour.csv, overlay.png, report.json\n", a->dir,
                        p.builtin ? "model.k" : "model.* (the template's format)");

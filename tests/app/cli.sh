@@ -134,11 +134,12 @@ if [ -d "$DATA/car_photos" ]; then
   done
   check "run on the real Tesla photo exports a morph" "$M" run --template sedan --image "$DATA/car_photos/pk_Tesla_Model_YL.jpg" -o run_tesla
   validate run_tesla/model.glb
+  mkdir -p run_rivian && echo "a previous run's" >run_rivian/model.glb # must not outlive a run that folds
   "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Rivian_R1S.png" -o run_rivian >/dev/null 2>rivian.err; rc=$?
   if [ $rc = 0 ]; then
     validate run_rivian/model.glb
   else
-    check "run on the Rivian: exit 1, folded, said so, no model" sh -c '[ "$0" = 1 ] && grep -q "inverts or collapses" rivian.err &&
+    check "run on the Rivian: exit 1, folded, said so, no model (the stale one removed)" sh -c '[ "$0" = 1 ] && grep -q "inverts or collapses" rivian.err &&
       grep -q "\"status\":.*\"inverted elements\"" run_rivian/report.json && [ ! -e run_rivian/model.glb ]' "$rc"
   fi
 else
