@@ -232,8 +232,15 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
  * zeroed by the caller) marks what lies 3 px or more inside a new edge (1 in those side
  * lines), the band's edge included, so the snake and the polish do not go back to it. ytop, ypk,
  * ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles. Returns the pixels added. */
+typedef struct pocket_line {
+    int dir, i;  /* the side (as fill_pockets) and the column or row there */
+    int y0, y1;  /* the new edge and the end of the marks, working px into the object */
+    int ymark;   /* where the marks begin */
+} pocket_line;
+
 static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, float g_min, int dir, int *ytop, int *ypk,
-                           int *ycr, double *hull, unsigned char *filled)
+                           int *ycr, double *hull, unsigned char *filled, pocket_line *lines, size_t cap,
+                           size_t *nlines)
 {
     const int W = wc[0].w, H = wc[0].h;
     /* x runs along the side, y into the object: the top (dir 0), the left (1), the right (2) */
@@ -296,7 +303,7 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
         if (yh > ytop[x])
             yh = ytop[x];
         /* from a little above the hull: the outline can bulge over a chord */
-        float prev = 0, prev2 = 0;
+        float prev = 0;
         int y0 = (int)floor(yh) - 6 > 1 ? (int)floor(yh) - 6 : 1;
         for (int y = y0; y < ytop[x] - 1 && y < h - 2; y++) {
             float a = 0, b = 0;
@@ -312,13 +319,37 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
             if (a >= g2 && ycr[x] < 0)
                 ycr[x] = y;
             if (a >= g2 && a >= prev && a >= b) {
-                /* a sharp edge, not a soft shadow's: the gradient 2 px before is under
-                 * 0.7 of the peak's */
-                if (in_pocket && y >= y0 + 2 && prev2 <= 0.5f * a)
-                    ypk[x] = y;
+                /* a sharp edge, not a soft shadow's: 2 px out from it across the edge
+                 * (the structure tensor's direction, whatever the march's), the
+                 * gradient is under half the peak's */
+                if (in_pocket && y >= 3 && y < h - 3 && x >= 3 && x < w - 3) {
+                    float gxx = 0, gyy = 0, gxy = 0;
+                    for (int c = 0; c < nc; c++) {
+                        const float *d = wc[c].data;
+                        float gx = 0.5f * (d[IDX(x + 1, y)] - d[IDX(x - 1, y)]);
+                        float gy = 0.5f * (d[IDX(x, y + 1)] - d[IDX(x, y - 1)]);
+                        gxx += gx * gx;
+                        gyy += gy * gy;
+                        gxy += gx * gy;
+                    }
+                    double th = 0.5 * atan2(2.0 * gxy, (double)gxx - gyy), cx = cos(th), cy = sin(th);
+                    if (cy > 0 || (cy == 0 && cx > 0)) { /* outward: towards the march's start */
+                        cx = -cx;
+                        cy = -cy;
+                    }
+                    int xo = x + (int)lround(2 * cx), yo = y + (int)lround(2 * cy);
+                    float o = 0;
+                    for (int c = 0; c < nc; c++) {
+                        const float *d = wc[c].data;
+                        float gx = 0.5f * (d[IDX(xo + 1, yo)] - d[IDX(xo - 1, yo)]);
+                        float gy = 0.5f * (d[IDX(xo, yo + 1)] - d[IDX(xo, yo - 1)]);
+                        o += gx * gx + gy * gy;
+                    }
+                    if (o <= 0.25f * a)
+                        ypk[x] = y;
+                }
                 break;
             }
-            prev2 = prev;
             prev = a;
         }
     }
@@ -353,13 +384,62 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
                 added++;
             }
             /* under the new top, down to the band's edge and past it, all is inside */
-            for (int y = y1 + (i >= s0 && i < e0 ? 3 : 1); y <= ytop[i] + 2 && y < h; y++)
+            int ym = y1 + (i >= s0 && i < e0 ? 3 : 1), ye = ytop[i] + 2 < h ? ytop[i] + 2 : h - 1;
+            for (int y = ym; y <= ye; y++)
                 filled[IDX(i, y)] = 1;
+            if (*nlines < cap)
+                lines[(*nlines)++] = (pocket_line){dir, i, y1, ye, ym};
         }
         x = e;
     }
     return added;
 #undef IDX
+}
+
+/* The filled lines at full resolution: each input-pixel line that a working line
+ * covers is marched into the object from 2 working px outside its new edge; from 3 px
+ * past the first sharp peak of the gradient (Txx + Tyy at g_min or more, under half of
+ * it 2 px before) to the end of the marks, the structure tensor T (over the box at
+ * rx0, ry0) is cleared, so the polish finds the faint outline and not the band's edge
+ * a few pixels in. A line without such a peak is cleared from its marks on. */
+static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double sy, int ww, const pocket_line *L,
+                               size_t nl, float g_min)
+{
+    const int rw = T[0].w, rh = T[0].h, Wf = (int)lround(ww * sx);
+    const float g2 = g_min * g_min;
+    enum { NM = 256 };
+    size_t at[NM];
+    float v[NM];
+    for (size_t k = 0; k < nl; k++) {
+        const pocket_line *pl = &L[k];
+        double sa = pl->dir ? sy : sx, sm = pl->dir ? sx : sy; /* across the lines, along the march */
+        int a0 = (int)ceil(pl->i * sa - 0.5), a1 = (int)ceil((pl->i + 1) * sa - 0.5) - 1;
+        /* march positions in input pixels, increasing into the object */
+        int m0 = (int)floor((pl->y0 - 2 + 0.5) * sm - 0.5), m1 = (int)floor((pl->y1 + 0.5) * sm - 0.5),
+            mk = (int)ceil((pl->ymark + 0.5) * sm - 0.5);
+        for (int a = a0; a <= a1; a++) {
+            int n = 0;
+            for (int m = m0; m <= m1 && n < NM; m++) {
+                int X = pl->dir == 0 ? a : pl->dir == 1 ? m : Wf - 1 - m, Y = pl->dir == 0 ? m : a;
+                X -= rx0;
+                Y -= ry0;
+                if (X < 0 || Y < 0 || X >= rw || Y >= rh)
+                    break;
+                at[n] = (size_t)Y * rw + X;
+                v[n] = T[0].data[at[n]] + T[1].data[at[n]];
+                n++;
+            }
+            int from = mk - m0; /* no peak: from the marks on */
+            for (int t = 2; t + 1 < n; t++)
+                if (v[t] >= g2 && v[t] >= v[t - 1] && v[t] >= v[t + 1] && v[t - 2] <= 0.5f * v[t]) {
+                    from = t + 3;
+                    break;
+                }
+            for (int t = from < 0 ? 0 : from; t < n; t++)
+                for (int c = 0; c < 3; c++)
+                    T[c].data[at[t]] = 0;
+        }
+    }
 }
 
 /* Edges deep inside the object (a hub, a highlight band, a panel line) are not its
@@ -548,6 +628,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     int mask_close = 1; /* the mask follows the outline to a pixel or two (alpha, studio) */
     float g_pocket = 0; /* the colour gradient that counts as an edge in a top pocket */
     int pocket = 0;     /* mtmp marks the band's edge under a filled pocket */
+    pocket_line *plines = NULL; /* the lines that fill_pockets filled */
+    size_t npl = 0, pcap = 0;
     if (ws->cap < need) {
         free(ws->mem);
         ws->mem = malloc(need);
@@ -770,8 +852,12 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double *hb = (double *)(void *)(iscratch + 4 * L);
         memset(mtmp, 0, n);
         size_t add = 0;
+        pcap = (size_t)w + 2 * (size_t)h;
+        plines = malloc(pcap * sizeof *plines);
+        if (!plines)
+            pcap = 0;
         for (int dir = 0; dir < 3; dir++)
-            add += fill_pockets(mask, wc, nc, g_pocket, dir, yt, ypk, ycr, hb, mtmp);
+            add += fill_pockets(mask, wc, nc, g_pocket, dir, yt, ypk, ycr, hb, mtmp, plines, pcap, &npl);
         pocket = add > 0;
         area += add;
     }
@@ -886,15 +972,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         mc_plane T[3] = {E, {rw, rh, (size_t)rw, cs}, {rw, rh, (size_t)rw, cs + RN}};
         mc_edge_tensor(fc, nc, T);
         if (pocket) /* as at working resolution: no band edge under a filled pocket */
-            for (int y = 0; y < rh; y++) {
-                int yw = (int)floor((y + ry0 + 0.5) / sy);
-                for (int x = 0; x < rw; x++) {
-                    int xw = (int)floor((x + rx0 + 0.5) / sx);
-                    if (xw >= 0 && yw >= 0 && xw < w && yw < h && mtmp[(size_t)yw * w + xw])
-                        for (int k = 0; k < 3; k++)
-                            T[k].data[(size_t)y * rw + x] = 0;
-                }
-            }
+            clear_pocket_edges(T, rx0, ry0, sx, sy, w, plines, npl, g_pocket);
         for (size_t i = 0; i < np; i++) { /* into the box's coordinates and back after */
             poly[2 * i] -= rx0;
             poly[2 * i + 1] -= ry0;
@@ -922,6 +1000,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     }
     out->ms_polish = now_ms() - t3;
 done:
+    free(plines);
     mc_contour_workspace_free(&local);
     free(poly);
     free(res);

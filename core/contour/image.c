@@ -218,7 +218,30 @@ mc_status mc_edge_tensor(const mc_plane *ch, int nc, mc_plane out[3])
 #pragma omp parallel for schedule(static)
     for (int y = 0; y < h; y++) {
         int ym = y > 0 ? y - 1 : (h > 1 ? 1 : 0), yp = y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0);
+        int xs = 0;
+        if (nc == 3 && w > 2) {
+            /* three channels, the inner columns: straight-line code that vectorises */
+            const float *c0 = ch[0].data + (size_t)y * ch[0].stride, *c1 = ch[1].data + (size_t)y * ch[1].stride,
+                        *c2 = ch[2].data + (size_t)y * ch[2].stride;
+            const float *n0 = ch[0].data + (size_t)ym * ch[0].stride, *n1 = ch[1].data + (size_t)ym * ch[1].stride,
+                        *n2 = ch[2].data + (size_t)ym * ch[2].stride;
+            const float *s0 = ch[0].data + (size_t)yp * ch[0].stride, *s1 = ch[1].data + (size_t)yp * ch[1].stride,
+                        *s2 = ch[2].data + (size_t)yp * ch[2].stride;
+            float *oxx = out[0].data + (size_t)y * out[0].stride, *oyy = out[1].data + (size_t)y * out[1].stride,
+                  *oxy = out[2].data + (size_t)y * out[2].stride;
+            for (int x = 1; x < w - 1; x++) {
+                float gx0 = 0.5f * (c0[x + 1] - c0[x - 1]), gy0 = 0.5f * (s0[x] - n0[x]);
+                float gx1 = 0.5f * (c1[x + 1] - c1[x - 1]), gy1 = 0.5f * (s1[x] - n1[x]);
+                float gx2 = 0.5f * (c2[x + 1] - c2[x - 1]), gy2 = 0.5f * (s2[x] - n2[x]);
+                oxx[x] = gx0 * gx0 + gx1 * gx1 + gx2 * gx2;
+                oyy[x] = gy0 * gy0 + gy1 * gy1 + gy2 * gy2;
+                oxy[x] = gx0 * gy0 + gx1 * gy1 + gx2 * gy2;
+            }
+            xs = 1;
+        }
         for (int x = 0; x < w; x++) {
+            if (xs && x == 1)
+                x = w - 1;
             int xm = x > 0 ? x - 1 : (w > 1 ? 1 : 0), xp = x + 1 < w ? x + 1 : (w > 1 ? w - 2 : 0);
             float gxx = 0, gyy = 0, gxy = 0;
             for (int c = 0; c < nc; c++) {

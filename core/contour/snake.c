@@ -181,6 +181,29 @@ static float sample(const mc_plane *p, double x, double y)
     return a + ty * (b - a);
 }
 
+/* n^T T n at (x, y), bilinear: the three planes of t share one set of weights */
+static float sample_across(const mc_plane *t, double x, double y, float wxx, float wyy, float wxy)
+{
+    const mc_plane *p = &t[0];
+    if (x < 0) x = 0;
+    if (y < 0) y = 0;
+    if (x > p->w - 1) x = p->w - 1;
+    if (y > p->h - 1) y = p->h - 1;
+    int x0 = (int)x, y0 = (int)y;
+    int x1 = x0 + 1 < p->w ? x0 + 1 : x0, y1 = y0 + 1 < p->h ? y0 + 1 : y0;
+    float tx = (float)(x - x0), ty = (float)(y - y0);
+    float w00 = (1 - tx) * (1 - ty), w01 = tx * (1 - ty), w10 = (1 - tx) * ty, w11 = tx * ty;
+    size_t i00 = (size_t)y0 * p->stride + x0, i01 = (size_t)y0 * p->stride + x1, i10 = (size_t)y1 * p->stride + x0,
+           i11 = (size_t)y1 * p->stride + x1;
+    float r = 0;
+    const float wk[3] = {wxx, wyy, wxy};
+    for (int k = 0; k < 3; k++) {
+        const float *d = t[k].data;
+        r += wk[k] * (w00 * d[i00] + w01 * d[i01] + w10 * d[i10] + w11 * d[i11]);
+    }
+    return r;
+}
+
 mc_status mc_polygon_resample(const double *xy, size_t n, double spacing, double *out, size_t cap, size_t *count)
 {
     if (!xy || n < 3 || !(spacing > 0) || !count)
@@ -405,9 +428,7 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
         float prof[257];
         for (int k = -ns; k <= ns && k + ns < 257; k++) {
             double px = xy[2 * i] + k * step * nx, py = xy[2 * i + 1] + k * step * ny;
-            float s = e ? sample(e, px, py)
-                        : (float)(nx * nx * sample(&t[0], px, py) + ny * ny * sample(&t[1], px, py) +
-                                  2 * nx * ny * sample(&t[2], px, py));
+            float s = e ? sample(e, px, py) : sample_across(t, px, py, (float)(nx * nx), (float)(ny * ny), (float)(2 * nx * ny));
             prof[k + ns] = s;
             mean += s;
             if (s > best) {
@@ -487,7 +508,7 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
 mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach)
 {
     if (!t || !t[0].data || !t[1].data || !t[2].data || t[1].w != t[0].w || t[2].w != t[0].w || t[1].h != t[0].h ||
-        t[2].h != t[0].h)
+        t[2].h != t[0].h || t[1].stride != t[0].stride || t[2].stride != t[0].stride)
         return MC_ERR_INVALID_ARG;
     return polish(NULL, t, xy, n, reach);
 }

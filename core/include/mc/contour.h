@@ -149,7 +149,8 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
 
 /** The same polish on the edge strength across each point's normal n, n^T T n of the
  *  structure tensor t (mc_edge_tensor): an edge that runs across the outline (a
- *  highlight band's, where the band meets it) does not pull a point along itself. */
+ *  highlight band's, where the band meets it) does not pull a point along itself. The
+ *  three planes share their size and stride. */
 mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach_px);
 
 /* ---- the whole step: frame to contour ---- */
