@@ -145,17 +145,28 @@ mc_status mc_plane_normalize(mc_plane *f)
     return MC_OK;
 }
 
-mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
+/* The colour structure tensor of ch at every pixel (central differences, mirrored
+ * border): into out[0..2] (gxx, gyy, gxy), or with eig its larger eigenvalue into
+ * out[0]. Sizes checked by the callers. */
+static void structure_tensor(const mc_plane *ch, int nc, mc_plane *out, int eig)
 {
-    if (!ch || nc < 1 || nc > 8 || !out || !out->data)
-        return MC_ERR_INVALID_ARG;
-    int w = out->w, h = out->h;
-    for (int c = 0; c < nc; c++)
-        if (ch[c].w != w || ch[c].h != h || !ch[c].data)
-            return MC_ERR_INVALID_ARG;
+    int w = out[0].w, h = out[0].h;
+#define PUT(X, GXX, GYY, GXY)                                                                                         \
+    do {                                                                                                               \
+        if (eig) {                                                                                                     \
+            float tr = 0.5f * ((GXX) + (GYY)), df = 0.5f * ((GXX) - (GYY));                                            \
+            o0[X] = tr + sqrtf(df * df + (GXY) * (GXY));                                                               \
+        } else {                                                                                                       \
+            o0[X] = (GXX);                                                                                             \
+            o1[X] = (GYY);                                                                                             \
+            o2[X] = (GXY);                                                                                             \
+        }                                                                                                              \
+    } while (0)
 #pragma omp parallel for schedule(static)
     for (int y = 0; y < h; y++) {
         int ym = y > 0 ? y - 1 : (h > 1 ? 1 : 0), yp = y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0);
+        float *o0 = out[0].data + (size_t)y * out[0].stride, *o1 = eig ? NULL : out[1].data + (size_t)y * out[1].stride,
+              *o2 = eig ? NULL : out[2].data + (size_t)y * out[2].stride;
         int xs = 0;
         if (nc == 3 && w > 2) {
             /* three channels, the inner columns: straight-line code that vectorises */
@@ -165,23 +176,12 @@ mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
                         *n2 = ch[2].data + (size_t)ym * ch[2].stride;
             const float *s0 = ch[0].data + (size_t)yp * ch[0].stride, *s1 = ch[1].data + (size_t)yp * ch[1].stride,
                         *s2 = ch[2].data + (size_t)yp * ch[2].stride;
-            float *o = out->data + (size_t)y * out->stride;
             for (int x = 1; x < w - 1; x++) {
                 float gx0 = 0.5f * (c0[x + 1] - c0[x - 1]), gy0 = 0.5f * (s0[x] - n0[x]);
                 float gx1 = 0.5f * (c1[x + 1] - c1[x - 1]), gy1 = 0.5f * (s1[x] - n1[x]);
                 float gx2 = 0.5f * (c2[x + 1] - c2[x - 1]), gy2 = 0.5f * (s2[x] - n2[x]);
-                float gxx = 0, gyy = 0, gxy = 0;
-                gxx += gx0 * gx0;
-                gyy += gy0 * gy0;
-                gxy += gx0 * gy0;
-                gxx += gx1 * gx1;
-                gyy += gy1 * gy1;
-                gxy += gx1 * gy1;
-                gxx += gx2 * gx2;
-                gyy += gy2 * gy2;
-                gxy += gx2 * gy2;
-                float tr = 0.5f * (gxx + gyy), df = 0.5f * (gxx - gyy);
-                o[x] = tr + sqrtf(df * df + gxy * gxy);
+                PUT(x, gx0 * gx0 + gx1 * gx1 + gx2 * gx2, gy0 * gy0 + gy1 * gy1 + gy2 * gy2,
+                    gx0 * gy0 + gx1 * gy1 + gx2 * gy2);
             }
             xs = 1;
         }
@@ -197,10 +197,20 @@ mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
                 gyy += gy * gy;
                 gxy += gx * gy;
             }
-            float tr = 0.5f * (gxx + gyy), df = 0.5f * (gxx - gyy);
-            PX(out, x, y) = tr + sqrtf(df * df + gxy * gxy);
+            PUT(x, gxx, gyy, gxy);
         }
     }
+#undef PUT
+}
+
+mc_status mc_edge_map(const mc_plane *ch, int nc, mc_plane *out)
+{
+    if (!ch || nc < 1 || nc > 8 || !out || !out->data)
+        return MC_ERR_INVALID_ARG;
+    for (int c = 0; c < nc; c++)
+        if (ch[c].w != out->w || ch[c].h != out->h || !ch[c].data)
+            return MC_ERR_INVALID_ARG;
+    structure_tensor(ch, nc, out, 1);
     return mc_plane_normalize(out);
 }
 
@@ -208,53 +218,12 @@ mc_status mc_edge_tensor(const mc_plane *ch, int nc, mc_plane out[3])
 {
     if (!ch || nc < 1 || nc > 8 || !out || !out[0].data || !out[1].data || !out[2].data)
         return MC_ERR_INVALID_ARG;
-    int w = out[0].w, h = out[0].h;
     for (int k = 1; k < 3; k++)
-        if (out[k].w != w || out[k].h != h)
+        if (out[k].w != out[0].w || out[k].h != out[0].h)
             return MC_ERR_INVALID_ARG;
     for (int c = 0; c < nc; c++)
-        if (ch[c].w != w || ch[c].h != h || !ch[c].data)
+        if (ch[c].w != out[0].w || ch[c].h != out[0].h || !ch[c].data)
             return MC_ERR_INVALID_ARG;
-#pragma omp parallel for schedule(static)
-    for (int y = 0; y < h; y++) {
-        int ym = y > 0 ? y - 1 : (h > 1 ? 1 : 0), yp = y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0);
-        int xs = 0;
-        if (nc == 3 && w > 2) {
-            /* three channels, the inner columns: straight-line code that vectorises */
-            const float *c0 = ch[0].data + (size_t)y * ch[0].stride, *c1 = ch[1].data + (size_t)y * ch[1].stride,
-                        *c2 = ch[2].data + (size_t)y * ch[2].stride;
-            const float *n0 = ch[0].data + (size_t)ym * ch[0].stride, *n1 = ch[1].data + (size_t)ym * ch[1].stride,
-                        *n2 = ch[2].data + (size_t)ym * ch[2].stride;
-            const float *s0 = ch[0].data + (size_t)yp * ch[0].stride, *s1 = ch[1].data + (size_t)yp * ch[1].stride,
-                        *s2 = ch[2].data + (size_t)yp * ch[2].stride;
-            float *oxx = out[0].data + (size_t)y * out[0].stride, *oyy = out[1].data + (size_t)y * out[1].stride,
-                  *oxy = out[2].data + (size_t)y * out[2].stride;
-            for (int x = 1; x < w - 1; x++) {
-                float gx0 = 0.5f * (c0[x + 1] - c0[x - 1]), gy0 = 0.5f * (s0[x] - n0[x]);
-                float gx1 = 0.5f * (c1[x + 1] - c1[x - 1]), gy1 = 0.5f * (s1[x] - n1[x]);
-                float gx2 = 0.5f * (c2[x + 1] - c2[x - 1]), gy2 = 0.5f * (s2[x] - n2[x]);
-                oxx[x] = gx0 * gx0 + gx1 * gx1 + gx2 * gx2;
-                oyy[x] = gy0 * gy0 + gy1 * gy1 + gy2 * gy2;
-                oxy[x] = gx0 * gy0 + gx1 * gy1 + gx2 * gy2;
-            }
-            xs = 1;
-        }
-        for (int x = 0; x < w; x++) {
-            if (xs && x == 1)
-                x = w - 1;
-            int xm = x > 0 ? x - 1 : (w > 1 ? 1 : 0), xp = x + 1 < w ? x + 1 : (w > 1 ? w - 2 : 0);
-            float gxx = 0, gyy = 0, gxy = 0;
-            for (int c = 0; c < nc; c++) {
-                float gx = 0.5f * (PX(&ch[c], xp, y) - PX(&ch[c], xm, y));
-                float gy = 0.5f * (PX(&ch[c], x, yp) - PX(&ch[c], x, ym));
-                gxx += gx * gx;
-                gyy += gy * gy;
-                gxy += gx * gy;
-            }
-            PX(&out[0], x, y) = gxx;
-            PX(&out[1], x, y) = gyy;
-            PX(&out[2], x, y) = gxy;
-        }
-    }
+    structure_tensor(ch, nc, out, 0);
     return MC_OK;
 }

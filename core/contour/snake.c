@@ -167,7 +167,8 @@ static void penta_free(penta *P)
 
 /* ---- helpers ---- */
 
-static float sample(const mc_plane *p, double x, double y)
+/* bilinear weights and indices of (x, y) in p, clamped to its edges */
+static void bilinear_at(const mc_plane *p, double x, double y, size_t i[4], float wt[4])
 {
     if (x < 0) x = 0;
     if (y < 0) y = 0;
@@ -176,30 +177,36 @@ static float sample(const mc_plane *p, double x, double y)
     int x0 = (int)x, y0 = (int)y;
     int x1 = x0 + 1 < p->w ? x0 + 1 : x0, y1 = y0 + 1 < p->h ? y0 + 1 : y0;
     float tx = (float)(x - x0), ty = (float)(y - y0);
-    const float *r0 = p->data + (size_t)y0 * p->stride, *r1 = p->data + (size_t)y1 * p->stride;
-    float a = r0[x0] + tx * (r0[x1] - r0[x0]), b = r1[x0] + tx * (r1[x1] - r1[x0]);
-    return a + ty * (b - a);
+    i[0] = (size_t)y0 * p->stride + x0;
+    i[1] = (size_t)y0 * p->stride + x1;
+    i[2] = (size_t)y1 * p->stride + x0;
+    i[3] = (size_t)y1 * p->stride + x1;
+    wt[0] = (1 - tx) * (1 - ty);
+    wt[1] = tx * (1 - ty);
+    wt[2] = (1 - tx) * ty;
+    wt[3] = tx * ty;
+}
+
+static float sample(const mc_plane *p, double x, double y)
+{
+    size_t i[4];
+    float wt[4];
+    bilinear_at(p, x, y, i, wt);
+    const float *d = p->data;
+    return wt[0] * d[i[0]] + wt[1] * d[i[1]] + wt[2] * d[i[2]] + wt[3] * d[i[3]];
 }
 
 /* n^T T n at (x, y), bilinear: the three planes of t share one set of weights */
 static float sample_across(const mc_plane *t, double x, double y, float wxx, float wyy, float wxy)
 {
-    const mc_plane *p = &t[0];
-    if (x < 0) x = 0;
-    if (y < 0) y = 0;
-    if (x > p->w - 1) x = p->w - 1;
-    if (y > p->h - 1) y = p->h - 1;
-    int x0 = (int)x, y0 = (int)y;
-    int x1 = x0 + 1 < p->w ? x0 + 1 : x0, y1 = y0 + 1 < p->h ? y0 + 1 : y0;
-    float tx = (float)(x - x0), ty = (float)(y - y0);
-    float w00 = (1 - tx) * (1 - ty), w01 = tx * (1 - ty), w10 = (1 - tx) * ty, w11 = tx * ty;
-    size_t i00 = (size_t)y0 * p->stride + x0, i01 = (size_t)y0 * p->stride + x1, i10 = (size_t)y1 * p->stride + x0,
-           i11 = (size_t)y1 * p->stride + x1;
-    float r = 0;
+    size_t i[4];
+    float wt[4];
+    bilinear_at(&t[0], x, y, i, wt);
     const float wk[3] = {wxx, wyy, wxy};
+    float r = 0;
     for (int k = 0; k < 3; k++) {
         const float *d = t[k].data;
-        r += wk[k] * (w00 * d[i00] + w01 * d[i01] + w10 * d[i10] + w11 * d[i11]);
+        r += wk[k] * (wt[0] * d[i[0]] + wt[1] * d[i[1]] + wt[2] * d[i[2]] + wt[3] * d[i[3]]);
     }
     return r;
 }
