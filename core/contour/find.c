@@ -418,18 +418,22 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
         int m0 = (int)floor((pl->y0 - 2 + 0.5) * sm - 0.5), m1 = (int)floor((pl->y1 + 0.5) * sm - 0.5),
             mk = (int)ceil((pl->ymark + 0.5) * sm - 0.5);
         for (int a = a0; a <= a1; a++) {
-            int n = 0;
+            int n = 0, first = m0;
             for (int m = m0; m <= m1 && n < NM; m++) {
                 int X = pl->dir == 0 ? a : pl->dir == 1 ? m : Wf - 1 - m, Y = pl->dir == 0 ? m : a;
                 X -= rx0;
                 Y -= ry0;
-                if (X < 0 || Y < 0 || X >= rw || Y >= rh)
-                    break;
+                if (X < 0 || Y < 0 || X >= rw || Y >= rh) {
+                    if (n)
+                        break;
+                    first = m + 1; /* not yet in the box: the march starts at its first pixel in it */
+                    continue;
+                }
                 at[n] = (size_t)Y * rw + X;
                 v[n] = T[0].data[at[n]] + T[1].data[at[n]];
                 n++;
             }
-            int from = mk - m0; /* no peak: from the marks on */
+            int from = mk - first; /* no peak: from the marks on */
             for (int t = 2; t + 1 < n; t++)
                 if (v[t] >= g2 && v[t] >= v[t - 1] && v[t] >= v[t + 1] && v[t - 2] <= 0.5f * v[t]) {
                     from = t + 3;
