@@ -5,8 +5,9 @@
  * the sides. Each block is structured: transfinite interpolation, then Winslow
  * smoothing (Thompson, Warsi & Mastin, "Numerical grid generation", 1985) so the side
  * elements stay near-orthogonal where the panel narrows over the arches.
- * Depends on mc/templates.h, mc/mesh.h and libm. */
+ * Depends on mc/templates.h, mc/mesh.h, mc/quality.h and libm. */
 #include "mc/templates.h"
+#include "mc/quality.h"
 
 #include <math.h>
 #ifndef M_PI
@@ -424,6 +425,61 @@ static int obtuse_corner(const double *xyz, const int64_t *q)
 }
 
 
+/* Moves the inner node D of a corner quad (C, A, D, B; C near 180 deg, split into two
+ * triangles through C and D) onto the corner's inner bisector at the mean length of CA
+ * and CB, or the largest part of that move (1, 3/4, 1/2, 1/4) that keeps every element
+ * around D at aspect <= 5 and corner angles in [30, 150] deg. */
+static void even_corner(mc_mesh *m, const int64_t q[4])
+{
+    const double *C = m->xyz + 3 * q[0], *A = m->xyz + 3 * q[1], *B = m->xyz + 3 * q[3];
+    double *D = m->xyz + 3 * q[2];
+    double ua[3], ub[3], la = 0, lb = 0, bs[3], lbs = 0, side = 0;
+    for (int d = 0; d < 3; d++) {
+        ua[d] = A[d] - C[d];
+        ub[d] = B[d] - C[d];
+        la += ua[d] * ua[d];
+        lb += ub[d] * ub[d];
+    }
+    la = sqrt(la);
+    lb = sqrt(lb);
+    if (la <= 0 || lb <= 0)
+        return;
+    for (int d = 0; d < 3; d++) {
+        bs[d] = ua[d] / la + ub[d] / lb;
+        lbs += bs[d] * bs[d];
+        side += bs[d] * (D[d] - C[d]);
+    }
+    lbs = sqrt(lbs);
+    if (lbs < 1e-9)
+        return;
+    double old[3], target[3];
+    for (int d = 0; d < 3; d++) {
+        old[d] = D[d];
+        target[d] = C[d] + (side < 0 ? -1 : 1) * 0.5 * (la + lb) * bs[d] / lbs;
+    }
+    size_t around[16], na = 0;
+    for (size_t e = 0; e < m->elem_count && na < 16; e++)
+        for (size_t k = m->elem_start[e]; k < m->elem_start[e + 1]; k++)
+            if ((int64_t)m->conn[k] == q[2]) {
+                around[na++] = e;
+                break;
+            }
+    static const double part[4] = {1, 0.75, 0.5, 0.25};
+    for (int t = 0; t < 4; t++) {
+        for (int d = 0; d < 3; d++)
+            D[d] = old[d] + part[t] * (target[d] - old[d]);
+        int good = 1;
+        for (size_t k = 0; k < na && good; k++) {
+            mc_elem_quality eq;
+            good = mc_quality_elem(m, around[k], &eq) == MC_OK && !eq.inverted && !eq.collapsed && eq.aspect <= 5 &&
+                   eq.min_angle_deg >= 30 && eq.max_angle_deg <= 150;
+        }
+        if (good)
+            return;
+    }
+    memcpy(D, old, sizeof old);
+}
+
 #ifndef MC_SEDAN_LEAN
 #define MC_SEDAN_LEAN 0.3
 #endif
@@ -776,6 +832,8 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
     static const int band_part[P_COUNT - 1] = {PART_FRONT_BUMPER, PART_FRONT_BUMPER, PART_HOOD, PART_WINDSHIELD,
                                                PART_ROOF, PART_BACKLIGHT, PART_DECK_LID, PART_REAR_BUMPER};
     int64_t eid = 1;
+    int64_t corner_q[16][4]; /* split corners: C, A, D, B (C the obtuse one) */
+    int ncorner = 0;
     for (int k = 0; k < L.ns && !st; k++) {
         int part = band_part[seg_of(&L, k)];
         for (int t = 0; t < L.nt && !st; t++) {
@@ -828,6 +886,10 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
                      * a corner near 180 deg: two triangles through that corner instead */
                     int ko = obtuse_corner(out->xyz, q);
                     if (ko >= 0) {
+                        if (ncorner < (int)(sizeof corner_q / sizeof corner_q[0]))
+                            for (int d = 0; d < 4; d++)
+                                corner_q[ncorner][d] = q[(ko + d) % 4];
+                        ncorner++;
                         int64_t t1[3] = {q[ko], q[(ko + 1) % 4], q[(ko + 2) % 4]};
                         int64_t t2[3] = {q[ko], q[(ko + 2) % 4], q[(ko + 3) % 4]};
                         st = mc_mesh_add_elem(out, eid++, MC_ELEM_TRIA3, part, t1);
@@ -838,6 +900,12 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
                     }
                 }
         }
+    /* Each split corner's inner node goes onto the corner's bisector, as far in as the
+     * corner's two edges are long: two even triangles (apex near half the corner) that a
+     * morph squeezing the corner does not flatten first. The whole move, or a part of
+     * it, only where every element around the node stays within the CAE floor. */
+    for (int k = 0; k < ncorner && k < (int)(sizeof corner_q / sizeof corner_q[0]) && !st; k++)
+        even_corner(out, corner_q[k]);
     /* feature codes as node sets */
     size_t *tmp = st ? NULL : malloc(sizeof(size_t) * (nt1 + 4));
     if (!tmp && !st)

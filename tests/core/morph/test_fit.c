@@ -20,8 +20,8 @@
 
 /* the level reached where the floor does not hold yet: the coupe's codes (its deck lid
  * is a quarter of the sedan's, and the morph that puts the deck there folds, so the codes
- * give way), the aspect growth of the hatchback, SUV and coupe */
-static const double REACHED_CODE_PCT = 3.0, REACHED_GROWTH = 3.5;
+ * give way), the aspect growth of the SUV and the coupe */
+static const double REACHED_CODE_PCT = 3.0, REACHED_GROWTH = 2.5;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
@@ -368,11 +368,12 @@ static void sedan_onto_four_styles(void **state)
     for (int style = 0; style < 4; style++)
         print_message("%-9s worst code %.2f %% of length (floor 1.5 %%), worst aspect growth %.2fx (floor 1.5x)\n",
                       style_name[style], worst_code[style], worst_growth[style]);
-    assert_true(worst_growth[0] <= 1.5);
+    assert_true(worst_growth[0] <= 1.5); /* the floor: sedan, hatchback */
+    assert_true(worst_growth[1] <= 1.5);
     for (int style = 0; style < 3; style++)
         assert_true(worst_code[style] <= 1.5); /* the floor: sedan, hatchback, SUV */
     assert_true(worst_code[3] <= REACHED_CODE_PCT);
-    for (int style = 1; style < 4; style++)
+    for (int style = 2; style < 4; style++)
         assert_true(worst_growth[style] <= REACHED_GROWTH);
     ctx_free(&c);
 }
