@@ -428,8 +428,9 @@ static int obtuse_corner(const double *xyz, const int64_t *q)
 /* Moves the inner node D of a corner quad (C, A, D, B; C near 180 deg, split into two
  * triangles through C and D) onto the corner's inner bisector at the mean length of CA
  * and CB, or the largest part of that move (1, 3/4, 1/2, 1/4) that keeps every element
- * around D at aspect <= 5 and corner angles in [30, 150] deg. */
-static void even_corner(mc_mesh *m, const int64_t q[4])
+ * around D (all among the side's, from element e0 on) at aspect <= 5 and corner angles
+ * in [30, 150] deg. */
+static void even_corner(mc_mesh *m, size_t e0, const int64_t q[4])
 {
     const double *C = m->xyz + 3 * q[0], *A = m->xyz + 3 * q[1], *B = m->xyz + 3 * q[3];
     double *D = m->xyz + 3 * q[2];
@@ -458,7 +459,7 @@ static void even_corner(mc_mesh *m, const int64_t q[4])
         target[d] = C[d] + (side < 0 ? -1 : 1) * 0.5 * (la + lb) * bs[d] / lbs;
     }
     size_t around[16], na = 0;
-    for (size_t e = 0; e < m->elem_count && na < 16; e++)
+    for (size_t e = e0; e < m->elem_count && na < 16; e++)
         for (size_t k = m->elem_start[e]; k < m->elem_start[e + 1]; k++)
             if ((int64_t)m->conn[k] == q[2]) {
                 around[na++] = e;
@@ -843,6 +844,7 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
         }
     }
     /* side parts: split by x at the door lines; greenhouse above the belt line */
+    const size_t side_e0 = out->elem_count;
     double qws[2], qdk[2];
     eval_q(&b, b.feat_s[P_WS_BASE], qws);
     eval_q(&b, b.feat_s[P_DECK], qdk);
@@ -905,7 +907,7 @@ mc_status mc_template_sedan(const mc_sedan_params *params, mc_mesh *out)
      * morph squeezing the corner does not flatten first. The whole move, or a part of
      * it, only where every element around the node stays within the CAE floor. */
     for (int k = 0; k < ncorner && k < (int)(sizeof corner_q / sizeof corner_q[0]) && !st; k++)
-        even_corner(out, corner_q[k]);
+        even_corner(out, side_e0, corner_q[k]);
     /* feature codes as node sets */
     size_t *tmp = st ? NULL : malloc(sizeof(size_t) * (nt1 + 4));
     if (!tmp && !st)
