@@ -624,16 +624,16 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     mc_status st = MC_OK;
     /* the large buffers come from one workspace block */
     mc_contour_workspace local = {NULL, 0}, *ws = ws_in ? ws_in : &local;
-    size_t need = 64 * 12 + sizeof(float) * n * (size_t)(2 * nc + 5) + 3 * n + sizeof(int) * 2 * n +
+    size_t need = 64 * 13 + sizeof(float) * n * (size_t)(2 * nc + 5) + 3 * n + sizeof(int) * 2 * n +
                   sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 3 * N + sizeof(float) * N * (size_t)nc +
-                  sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w);
+                  sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w) +
+                  sizeof(pocket_line) * ((size_t)w + 2 * (size_t)h);
     double *poly = NULL, *res = NULL;
     int smoothed = 0;   /* the working channels carry their Gaussian already */
     int mask_close = 1; /* the mask follows the outline to a pixel or two (alpha, studio) */
     float g_pocket = 0; /* the colour gradient that counts as an edge in a top pocket */
     int pocket = 0;     /* mtmp marks the band's edge under a filled pocket */
-    pocket_line *plines = NULL; /* the lines that fill_pockets filled */
-    size_t npl = 0, pcap = 0;
+    size_t npl = 0, pcap = (size_t)w + 2 * (size_t)h; /* the lines that fill_pockets filled */
     if (ws->cap < need) {
         free(ws->mem);
         ws->mem = malloc(need);
@@ -652,6 +652,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     float *full = carve(&wp, sizeof(float) * 3 * N);
     float *accw = carve(&wp, sizeof(float) * N * (size_t)nc);
     float *rowtab = carve(&wp, sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w)); /* backdrop model */
+    pocket_line *plines = carve(&wp, sizeof(pocket_line) * pcap);
     mc_plane wc[4], wb[4], f = {w, h, (size_t)w, buf + 2 * nc * n}, D = {w, h, (size_t)w, buf + (2 * nc + 1) * n},
                             U = {w, h, (size_t)w, buf + (2 * nc + 2) * n}, V = {w, h, (size_t)w, buf + (2 * nc + 3) * n};
     float *scratch = buf + (2 * nc + 4) * n;
@@ -856,10 +857,6 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double *hb = (double *)(void *)(iscratch + 4 * L);
         memset(mtmp, 0, n);
         size_t add = 0;
-        pcap = (size_t)w + 2 * (size_t)h;
-        plines = malloc(pcap * sizeof *plines);
-        if (!plines)
-            pcap = 0;
         for (int dir = 0; dir < 3; dir++)
             add += fill_pockets(mask, wc, nc, g_pocket, dir, yt, ypk, ycr, hb, mtmp, plines, pcap, &npl);
         pocket = add > 0;
@@ -1004,7 +1001,6 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     }
     out->ms_polish = now_ms() - t3;
 done:
-    free(plines);
     mc_contour_workspace_free(&local);
     free(poly);
     free(res);
