@@ -217,6 +217,33 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
     return removed;
 }
 
+typedef struct pocket_line {
+    int dir, i;  /* the side (as fill_pockets) and the column or row there */
+    int y0, y1;  /* the new edge and the end of the marks, working px into the object */
+    int ymark;   /* where the marks begin */
+} pocket_line;
+
+/* index of (x along the side, y into the object) for fill_pockets' side dir */
+static inline size_t pocket_idx(int dir, int W, int x, int y)
+{
+    return dir == 0 ? (size_t)y * W + x : dir == 1 ? (size_t)x * W + y : (size_t)x * W + (W - 1 - y);
+}
+
+/* the colour structure tensor (gxx, gyy, gxy) at (x, y) in fill_pockets' frame */
+static void pocket_tensor(const mc_plane *wc, int nc, int dir, int x, int y, float t[3])
+{
+    const int W = wc[0].w;
+    t[0] = t[1] = t[2] = 0;
+    for (int c = 0; c < nc; c++) {
+        const float *d = wc[c].data; /* stride W */
+        float gx = 0.5f * (d[pocket_idx(dir, W, x + 1, y)] - d[pocket_idx(dir, W, x - 1, y)]);
+        float gy = 0.5f * (d[pocket_idx(dir, W, x, y + 1)] - d[pocket_idx(dir, W, x, y - 1)]);
+        t[0] += gx * gx;
+        t[1] += gy * gy;
+        t[2] += gx * gy;
+    }
+}
+
 /* A highlight band as bright as the backdrop, where it meets the outline, takes a
  * sliver of the body out of the mask: the mask's edge dips under the outline, down to
  * the band's lower edge. Seen from outside, the backdrop is smooth and the first sharp
@@ -224,42 +251,27 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
  * (dir 1 from the left, 2 from the right, over the object's upper half only: a
  * shadow lies on the floor) is marched in from a little outside the mask's convex
  * hull. Where the first peak of the colour gradient (smoothed working channels) at
- * g_min or more is sharp (under 0.7 of it 2 px before: no soft shadow's), lies 3 px
+ * g_min or more is sharp (2 px outward across the edge, along the structure tensor's
+ * direction, the gradient is under half the peak's: no soft shadow's), lies 3 px
  * or more outside the mask, in a line under the hull, and 3 such lines or more agree
  * to 2 px, the mask is filled in from that edge. On either side, where the faint edge
  * runs into the band's, the fill goes on from 1 px inside where the gradient first
  * reaches g_min, 4 lines, and up to 16 while that is 3 px or more out. filled (w * h,
  * zeroed by the caller) marks what lies 3 px or more inside a new edge (1 in those side
- * lines), the band's edge included, so the snake and the polish do not go back to it. ytop, ypk,
- * ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles. Returns the pixels added. */
-typedef struct pocket_line {
-    int dir, i;  /* the side (as fill_pockets) and the column or row there */
-    int y0, y1;  /* the new edge and the end of the marks, working px into the object */
-    int ymark;   /* where the marks begin */
-} pocket_line;
-
-static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, float g_min, int dir, int *ytop, int *ypk,
-                           int *ycr, double *hull, unsigned char *filled, pocket_line *lines, size_t cap,
+ * lines), the band's edge included, so the snake and the polish do not go back to it;
+ * each filled line is listed in lines (room for cap). The sides stop at row u_end.
+ * ytop, ypk, ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles. Returns the
+ * pixels added. */
+static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, float g_min, int dir, int u_end, int *ytop,
+                           int *ypk, int *ycr, double *hull, unsigned char *filled, pocket_line *lines, size_t cap,
                            size_t *nlines)
 {
     const int W = wc[0].w, H = wc[0].h;
     /* x runs along the side, y into the object: the top (dir 0), the left (1), the right (2) */
     const int w = dir ? H : W, h = dir ? W : H;
-    /* the sides only over the object's upper half: a shadow lies on the floor below */
-    int u_end = w;
-    if (dir) {
-        int y0 = -1, y1 = -1;
-        for (int y = 0; y < H; y++)
-            for (int x = 0; x < W; x++)
-                if (mask[(size_t)y * W + x]) {
-                    if (y0 < 0)
-                        y0 = y;
-                    y1 = y;
-                    break;
-                }
-        u_end = y0 < 0 ? 0 : y0 + (y1 - y0) / 2;
-    }
-#define IDX(x, y) (dir == 0 ? (size_t)(y) * W + (x) : dir == 1 ? (size_t)(x) * W + (y) : (size_t)(x) * W + (W - 1 - (y)))
+    if (!dir)
+        u_end = w;
+#define IDX(x, y) pocket_idx(dir, W, x, y)
     int nh = 0;
     for (int x = 0; x < w; x++) {
         ytop[x] = -1;
@@ -306,16 +318,10 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
         float prev = 0;
         int y0 = (int)floor(yh) - 6 > 1 ? (int)floor(yh) - 6 : 1;
         for (int y = y0; y < ytop[x] - 1 && y < h - 2; y++) {
-            float a = 0, b = 0;
-            for (int c = 0; c < nc; c++) {
-                const float *d = wc[c].data; /* stride W */
-                float gx = 0.5f * (d[IDX(x + 1, y)] - d[IDX(x - 1, y)]);
-                float gy = 0.5f * (d[IDX(x, y + 1)] - d[IDX(x, y - 1)]);
-                float gxn = 0.5f * (d[IDX(x + 1, y + 1)] - d[IDX(x - 1, y + 1)]);
-                float gyn = 0.5f * (d[IDX(x, y + 2)] - d[IDX(x, y)]);
-                a += gx * gx + gy * gy;
-                b += gxn * gxn + gyn * gyn;
-            }
+            float t[3], tn[3];
+            pocket_tensor(wc, nc, dir, x, y, t);
+            pocket_tensor(wc, nc, dir, x, y + 1, tn);
+            float a = t[0] + t[1], b = tn[0] + tn[1];
             if (a >= g2 && ycr[x] < 0)
                 ycr[x] = y;
             if (a >= g2 && a >= prev && a >= b) {
@@ -323,29 +329,14 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
                  * (the structure tensor's direction, whatever the march's), the
                  * gradient is under half the peak's */
                 if (in_pocket && y >= 3 && y < h - 3 && x >= 3 && x < w - 3) {
-                    float gxx = 0, gyy = 0, gxy = 0;
-                    for (int c = 0; c < nc; c++) {
-                        const float *d = wc[c].data;
-                        float gx = 0.5f * (d[IDX(x + 1, y)] - d[IDX(x - 1, y)]);
-                        float gy = 0.5f * (d[IDX(x, y + 1)] - d[IDX(x, y - 1)]);
-                        gxx += gx * gx;
-                        gyy += gy * gy;
-                        gxy += gx * gy;
-                    }
-                    double th = 0.5 * atan2(2.0 * gxy, (double)gxx - gyy), cx = cos(th), cy = sin(th);
+                    double th = 0.5 * atan2(2.0 * t[2], (double)t[0] - t[1]), cx = cos(th), cy = sin(th);
                     if (cy > 0 || (cy == 0 && cx > 0)) { /* outward: towards the march's start */
                         cx = -cx;
                         cy = -cy;
                     }
-                    int xo = x + (int)lround(2 * cx), yo = y + (int)lround(2 * cy);
-                    float o = 0;
-                    for (int c = 0; c < nc; c++) {
-                        const float *d = wc[c].data;
-                        float gx = 0.5f * (d[IDX(xo + 1, yo)] - d[IDX(xo - 1, yo)]);
-                        float gy = 0.5f * (d[IDX(xo, yo + 1)] - d[IDX(xo, yo - 1)]);
-                        o += gx * gx + gy * gy;
-                    }
-                    if (o <= 0.25f * a)
+                    float to[3];
+                    pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to);
+                    if (to[0] + to[1] <= 0.25f * a)
                         ypk[x] = y;
                 }
                 break;
@@ -857,8 +848,17 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double *hb = (double *)(void *)(iscratch + 4 * L);
         memset(mtmp, 0, n);
         size_t add = 0;
+        /* the sides only over the object's upper half: a shadow lies on the floor below */
+        int r0 = -1, r1 = -1;
+        for (int y = 0; y < h; y++)
+            if (memchr(mask + (size_t)y * w, 1, (size_t)w)) {
+                if (r0 < 0)
+                    r0 = y;
+                r1 = y;
+            }
+        int u_end = r0 < 0 ? 0 : r0 + (r1 - r0) / 2;
         for (int dir = 0; dir < 3; dir++)
-            add += fill_pockets(mask, wc, nc, g_pocket, dir, yt, ypk, ycr, hb, mtmp, plines, pcap, &npl);
+            add += fill_pockets(mask, wc, nc, g_pocket, dir, u_end, yt, ypk, ycr, hb, mtmp, plines, pcap, &npl);
         pocket = add > 0;
         area += add;
     }
