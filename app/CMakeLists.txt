@@ -1,5 +1,6 @@
 # app: the morphcam executable and the application library the tests link.
-add_library(mc_app STATIC io.c meshio.c profile_io.c pipeline.c gltf_tinygltf.cpp draw_cv.cpp image_cv.cpp)
+add_library(mc_app STATIC io.c meshio.c profile_io.c pipeline.c segment.c gltf_tinygltf.cpp draw_cv.cpp image_cv.cpp
+            segment_cv.cpp)
 target_include_directories(mc_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mc_app PUBLIC mc_core PRIVATE TinyGLTF::TinyGLTF PkgConfig::CJSON ${OpenCV_LIBS})
 target_include_directories(mc_app PRIVATE ${OpenCV_INCLUDE_DIRS})

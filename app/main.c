@@ -19,6 +19,7 @@
 #include "image.h"
 #include "draw.h"
 #include "mc/contour.h"
+#include "segment.h"
 
 #define MC_VERSION "0.1.0"
 #include "cli.h"
@@ -208,12 +209,17 @@ static int cmd_contour(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
         printf("usage: morphcam contour IMAGE -o CONTOUR.csv [--overlay OVERLAY.png] [--background PLATE]\n"
-               "                        [--mu 0.2] [--work PX] [--sigma PX] [--keep-shadow]\n"
-               "                        [--min-width PX] [--debug DIR]\n\n"
+               "                        [--segment auto|backdrop|grabcut] [--mu 0.2] [--work PX]\n"
+               "                        [--sigma PX] [--keep-shadow] [--min-width PX] [--debug DIR]\n\n"
                "Finds the object's closed subpixel contour: the object is the image's alpha channel when it\n"
                "has one, else what differs from the background plate (an empty-studio shot) or from the\n"
                "frame border's colour; its outline starts a GVF snake on a working image (--work, longest side,\n"
                "default 640 px), and the result is polished on the full-resolution edge map.\n"
+               "--segment: a photo of a scene (a street, a wall) rather than a plain studio backdrop does not\n"
+               "fit the backdrop model (its border's residual is over 0.03); there `auto` (the default)\n"
+               "finds the object by GrabCut instead (OpenCV; from the frame less 2 %% on every side, which\n"
+               "is taken as scene), and the snake and polish start from its mask. `backdrop` never does,\n"
+               "`grabcut` always does. An alpha channel or a plate is used as given.\n"
                "A soft shadow cast on the backdrop (its colour darkened, fading in) is not the object; the\n"
                "snake then stays within 2 working pixels of the mask's outline. --keep-shadow keeps the\n"
                "shadow in the mask and lets the snake follow the GVF alone.\n"
@@ -228,6 +234,8 @@ static int cmd_contour(int argc, char **argv)
         return 0;
     }
     const char *img = NULL, *out = NULL, *overlay = NULL, *plate = NULL, *debug = NULL;
+    mc_segment_mode seg = MC_SEGMENT_AUTO;
+    mc_segment_info si;
     mc_contour_params cp;
     memset(&cp, 0, sizeof cp);
     for (int i = 1; i < argc; i++) {
@@ -237,7 +245,13 @@ static int cmd_contour(int argc, char **argv)
         else if (!strcmp(a, "--background") && v) { plate = v; i++; }
         else if (!strcmp(a, "--debug") && v) { debug = v; cp.keep_debug = 1; i++; }
         else if (!strcmp(a, "--keep-shadow")) cp.keep_shadow = 1;
-        else if (!strcmp(a, "--min-width") && v) {
+        else if (!strcmp(a, "--segment") && v) {
+            int m = mc_segment_mode_parse(v);
+            if (m < 0)
+                return usage_error("contour", "--segment wants auto, backdrop or grabcut, not '%s'", v);
+            seg = (mc_segment_mode)m;
+            i++;
+        } else if (!strcmp(a, "--min-width") && v) {
             if (!parse_pos(v, &cp.min_width_px))
                 return usage_error("contour", "--min-width wants a width in pixels, not '%s'", v);
             i++;
@@ -296,7 +310,7 @@ static int cmd_contour(int argc, char **argv)
     if (im.has_alpha)
         al = mc_image_plane(&im, im.channels - 1);
     mc_contour_result r;
-    st = mc_contour_find(ch, nc, im.has_alpha ? &al : NULL, plate ? bg : NULL, &cp, &r);
+    st = mc_segment_contour(ch, nc, im.has_alpha ? &al : NULL, plate ? bg : NULL, &cp, seg, NULL, &r, &si);
     if (st) {
         if (st == MC_ERR_NUMERIC)
             fprintf(stderr, "morphcam contour: %s: no object found (the frame is blank or nothing in it differs from "
@@ -392,9 +406,10 @@ static int cmd_contour(int argc, char **argv)
         ymin = fmin(ymin, r.xy[2 * i + 1]);
         ymax = fmax(ymax, r.xy[2 * i + 1]);
     }
-    printf("%s: %zu points, box %.1f x %.1f px (height/length %.4f), object %s, shadow %.1f %% of the frame left "
+    printf("%s: %zu points, box %.1f x %.1f px (height/length %.4f), object %s (backdrop residual %.3f%s), shadow %.1f %% of the frame left "
            "out, snake %d steps%s; %.1f ms prepare, %.1f ms GVF (%d V-cycles), %.1f ms snake, %.1f ms polish\n",
-           img, r.count, xmax - xmin, ymax - ymin, (ymax - ymin) / (xmax - xmin), r.from_alpha ? "from alpha" : "from colour",
+           img, r.count, xmax - xmin, ymax - ymin, (ymax - ymin) / (xmax - xmin), si.segmented ? "by GrabCut" : r.from_alpha ? "from alpha" : "from colour",
+           si.segmented ? si.backdrop_residual : r.backdrop_residual, si.segmented ? ": a scene, segmented by GrabCut" : "",
            100 * r.shadow_frac, r.snake.iterations, r.snake.converged ? "" : " (not converged)", r.ms_prepare, r.ms_gvf, r.gvf.cycles,
            r.ms_snake, r.ms_polish);
     printf("wrote %s%s%s\n", out, overlay ? " and " : "", overlay ? overlay : "");

@@ -243,7 +243,8 @@ mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name
         mc_contour_result_free(&p->contour);
         p->have_contour = 0;
     }
-    mc_status st = mc_contour_find_ws(ch, nc, im->has_alpha ? &al : NULL, NULL, &p->opt.contour, &p->ws, &p->contour);
+    mc_status st = mc_segment_contour(ch, nc, im->has_alpha ? &al : NULL, NULL, &p->opt.contour, p->opt.segment, &p->ws,
+                                      &p->contour, &p->segment);
     double t1 = mc_now_ms();
     p->ms_contour = t1 - t0;
     if (st) {
@@ -499,6 +500,10 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddBoolToObject(img, "object_touches_border", p->contour.touches_border);
         cJSON_AddNumberToObject(img, "contour_points", (double)p->contour.count);
         cJSON_AddNumberToObject(img, "shadow_left_out_frac", p->contour.shadow_frac);
+        cJSON_AddStringToObject(img, "object_found_by",
+                                p->segment.segmented ? "grabcut" : p->contour.from_alpha ? "alpha" : "backdrop");
+        cJSON_AddNumberToObject(img, "backdrop_residual",
+                                p->segment.segmented ? p->segment.backdrop_residual : p->contour.backdrop_residual);
         const mc_similarity *s = &p->fit.sim;
         cJSON *al = cJSON_AddObjectToObject(root, "alignment");
         int left = mc_profile_faces_left(prof) != s->mirrored;
@@ -570,6 +575,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddNumberToObject(tm, "template", p->ms_template);
         cJSON_AddNumberToObject(tm, "analyse_template", p->ms_analyze);
         cJSON_AddNumberToObject(tm, "contour", p->ms_contour);
+        cJSON_AddNumberToObject(tm, "segmentation", p->segment.ms_segment);
         cJSON *tf = cJSON_AddObjectToObject(tm, "fit");
         cJSON_AddNumberToObject(tf, "align", p->fit.ms_align);
         cJSON_AddNumberToObject(tf, "features", p->fit.ms_features);

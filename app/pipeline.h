@@ -9,6 +9,7 @@
 #include "mc/contour.h"
 #include "mc/morph.h"
 #include "meshio.h"
+#include "segment.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -19,6 +20,7 @@ typedef struct mc_pipeline_options {
     size_t nodes;    /* built-in templates: node target [the template's default] */
     int open_arches; /* built-in sedan: no wheels (a clay body buck) */
     mc_contour_params contour;
+    mc_segment_mode segment; /* how the object is found (segment.h) [auto] */
     mc_fit_params fit; /* pins and fixed sets point into the caller's memory */
 } mc_pipeline_options;
 
@@ -30,6 +32,7 @@ typedef struct mc_pipeline {
     mc_fit fit;
     mc_contour_workspace ws;
     mc_contour_result contour; /* the last frame's */
+    mc_segment_info segment;   /* and how its object was found */
     int have_contour;
     mc_pipeline_options opt;
     double ms_template, ms_analyze, ms_contour, ms_fit; /* the last call of each */

@@ -41,7 +41,10 @@ static const char *run_help =
     "  --nodes N               node target of a built-in template\n"
     "  --mu M                  GVF regularisation of the contour (noisier images: larger)\n"
     "  --min-width PX          cut protrusions narrower than PX image pixels (an antenna) off the contour\n"
-    "  --keep-shadow           keep a soft shadow on the backdrop in the object\n";
+    "  --keep-shadow           keep a soft shadow on the backdrop in the object\n"
+    "  --segment auto|backdrop|grabcut  how the object is found: the backdrop model of a studio, or\n"
+    "                          GrabCut for a scene (a street, a wall); auto (default) takes GrabCut\n"
+    "                          where the frame's border does not fit the backdrop model\n";
 
 typedef struct run_args {
     const char *tmpl, *image, *dir, *pins;
@@ -120,6 +123,12 @@ static int parse_run(int argc, char **argv, run_args *a, const char *cmd)
             i++;
         } else if (!strcmp(k, "--keep-shadow")) {
             a->o.contour.keep_shadow = 1;
+        } else if (!strcmp(k, "--segment") && v) {
+            int m = mc_segment_mode_parse(v);
+            if (m < 0)
+                return usage_error(cmd, "--segment wants auto, backdrop or grabcut, not '%s'", v);
+            a->o.segment = (mc_segment_mode)m;
+            i++;
         } else {
             return usage_error(cmd, "unknown or incomplete option '%s'", k);
         }
@@ -199,6 +208,10 @@ static int run_job(const char *cmd, run_args *a)
             const mc_quality_summary *qa = &p.fit.q_after[p.tmpl.mesh.part_count],
                                      *qb = &p.fit.q_before[p.tmpl.mesh.part_count];
             double mm = (p.tmpl.mesh.frame.unit_m > 0 ? p.tmpl.mesh.frame.unit_m : 0.001) * 1000;
+            if (p.segment.segmented)
+                printf("%s: a scene, not a plain backdrop (border residual %.3f): the object was found by GrabCut "
+                       "(%.0f ms)\n",
+                       a->image, p.segment.backdrop_residual, p.segment.ms_segment);
             printf("%s onto %s: %zu contour points, %zu feature points, scale %.3f mm/px, facing %s; fit residual "
                    "%.1f mm (%.2f %% of length)\n",
                    p.template_name, a->image, p.contour.count, p.prof.feature_count, p.fit.sim.scale * mm,

@@ -25,6 +25,7 @@ typedef struct studio {
     int shadow, specular, jpeg_quality; /* jpeg_quality 0: no JPEG */
     double noise, blur_px;
     int open_arches; /* cars: no wheels, the arches cut out of the body (a clay buck) */
+    int scene;       /* not a studio: a wall of coloured panels behind, asphalt with a kerb below */
 } studio;
 
 typedef struct studio_frame {
@@ -183,6 +184,42 @@ static inline double studio_backdrop(int W, int H, double xx, double yy)
     return (0.90 - 0.12 * (yy / H)) * (1 - 0.35 * (u * u + v * v));
 }
 
+/* A scene instead of a studio backdrop: a wall of panels (each a little different,
+ * dark seams between) down to a kerb line a little above the ground, asphalt with a
+ * speckle below. The wall is of a colour the body stands out from (a segmentation's
+ * premise): blue-grey behind clay, brick behind grey, concrete behind dark. Colour at
+ * (xx, yy) into c. */
+static inline unsigned studio_hash(unsigned a, unsigned b, unsigned c)
+{
+    unsigned h = a * 73856093u ^ b * 19349663u ^ c * 83492791u;
+    h ^= h >> 13;
+    h *= 0x5bd1e995u;
+    return h ^ (h >> 15);
+}
+
+static inline void studio_scene(int W, int H, int colour, double ground, unsigned seed, double xx, double yy, float *c)
+{
+    static const float wall[3][3] = {{0.45f, 0.50f, 0.58f}, {0.55f, 0.30f, 0.25f}, {0.72f, 0.68f, 0.60f}};
+    double kerb = ground - 0.04 * H;
+    if (yy < kerb) {
+        double pw = 0.09 * W, ph = 0.11 * H;
+        int bx = (int)floor(xx / pw), by = (int)floor(yy / ph);
+        double fx = xx / pw - bx, fy = yy / ph - by;
+        unsigned hh = studio_hash((unsigned)bx + 1000u, (unsigned)by + 1000u, seed);
+        double seam = (fx < 0.03 || fy < 0.04) ? 0.6 : 1.0;
+        for (int k = 0; k < 3; k++)
+            c[k] = (float)((wall[colour % 3][k] + 0.16 * (((hh >> (8 * k)) & 255) / 255.0 - 0.5)) * seam);
+    } else if (yy < kerb + 0.012 * H) {
+        c[0] = c[1] = c[2] = 0.82f; /* the kerb's lit edge */
+    } else {
+        unsigned hh = studio_hash((unsigned)floor(xx * 0.5), (unsigned)floor(yy * 0.5), seed + 7u);
+        float g = 0.22f + 0.10f * (float)((hh & 255) / 255.0);
+        c[0] = g;
+        c[1] = g;
+        c[2] = g * 1.05f;
+    }
+}
+
 /* blur, Gaussian noise (Box-Muller) and JPEG, as a camera adds them */
 static inline int studio_camera(const studio *p, mc_plane pl[3], unsigned seed)
 {
@@ -308,6 +345,11 @@ static inline int studio_render(const studio *p, studio_frame *f)
                         c[0] = g;
                         c[1] = g;
                         c[2] = g * 1.01f;
+                        if (p->scene) {
+                            studio_scene(W, H, p->colour, ground, p->seed, xx, yy, c);
+                            for (int k = 0; k < 3; k++)
+                                c[k] = (float)(c[k] * sh);
+                        }
                     } else if (mat == 1) {
                         double shade = 0.75 + 0.35 * (1 - (yy - bmin) / (bmax - bmin + 1));
                         double spec = p->specular ? 0.30 * exp(-((yy - band_y) / (0.012 * H)) * ((yy - band_y) / (0.012 * H))) : 0;

@@ -7,5 +7,6 @@
 #include "mc/status.h"
 #include "mc/templates.h"
 #include "meshio.h"
+#include "segment.h"
 
 int main(void) { return mc_status_str(MC_OK)[0] == 'o' ? 0 : 1; }

@@ -805,6 +805,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         /* a backdrop that the model fits to a few percent (a studio's, not a rock wall
          * or a street) gives a mask that follows the outline closely */
         mask_close = noise < 0.03f;
+        out->backdrop_residual = noise;
         if (!p.keep_shadow && mask_close) {
             out->shadow_frac = (double)remove_shadow(mask, wc, nc, wb, 0.035, mtmp, mcopy, iscratch) / n;
         }

@@ -185,6 +185,10 @@ typedef struct mc_contour_result {
     mc_gvf_stats gvf;
     double area_frac;   /* object area / frame area */
     double shadow_frac; /* soft shadow left out of the mask / working frame area */
+    double backdrop_residual; /* the frame's border against the backdrop model (about its 90th
+                                 percentile, colour distance in [0, 1]; no alpha, no plate):
+                                 under 0.03 a plain studio backdrop, above it a scene (a wall,
+                                 a street) that a segmentation should find the object in */
     double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
     int debug_w, debug_h;  /* with keep_debug: working-resolution planes, owned */
     float *debug_edge, *debug_u, *debug_v, *debug_mask;

@@ -49,7 +49,7 @@ static size_t crossings(const double *xy, size_t n)
 
 static studio_score run_frame(int style, int colour, unsigned seed, int shadow, int specular, int *ok)
 {
-    studio p = {1280, 720, style, colour, seed, shadow, specular, 90, 0.008, 0.7, 0};
+    studio p = {1280, 720, style, colour, seed, shadow, specular, 90, 0.008, 0.7, 0, 0};
     studio_frame f;
     studio_score sc = {1e9, 1e9, 1e9};
     *ok = studio_render(&p, &f);
@@ -203,7 +203,7 @@ static void antenna(void **state)
     (void)state;
     /* a thin dark antenna on the roof (6 x 70 px) is in the contour by default, and
      * off it with a minimum width: the body profile then meets the floor */
-    studio p = {1280, 720, 0, 0, 61, 1, 1, 90, 0.008, 0.7, 0};
+    studio p = {1280, 720, 0, 0, 61, 1, 1, 90, 0.008, 0.7, 0, 0};
     studio_frame f;
     assert_true(studio_render(&p, &f));
     double top = 1e9, ax = 0;
@@ -246,7 +246,7 @@ static void background_plate(void **state)
      * from it, and its shadow, darker than the plate but of its colour, is left out */
     for (int style = 0; style < 4; style++)
         for (int colour = 0; colour < 3; colour += 2) {
-            studio p = {1280, 720, style, colour, 300u + (unsigned)(3 * style + colour), 1, 1, 90, 0.008, 0.7, 0};
+            studio p = {1280, 720, style, colour, 300u + (unsigned)(3 * style + colour), 1, 1, 90, 0.008, 0.7, 0, 0};
             studio_frame f;
             assert_true(studio_render(&p, &f));
             float *plate = malloc(sizeof(float) * 3 * 1280 * 720);
