@@ -115,14 +115,16 @@ check "nothing written for a blank frame" [ ! -e blank.csv ]
 head -c 2000 /dev/urandom >noise.png
 expect_exit 2 "noise.png" "$M" contour noise.png -o n.csv
 expect_exit 2 "not a Portable Float Map" "$M" gvf --edge noise.png -o x.pfm
-# real studio photographs (white or light backdrops, a soft shadow under the car): the
+# real photographs (white or light studio backdrops with a soft shadow under the car, and
+# the Ramcharger outdoors, which auto segments by GrabCut): the
 # contour's height/length ratio against the manifest's true sizes, within 6 % (the
 # CR-V's contour takes in its roof's shark-fin antenna, 1.2 % of its height, and the
 # camera's height adds some), a run on one of them that exports (not folded), and a
 # run on the Rivian, whose contour takes in the dark contact shadow between its wheels:
 # it either exports a valid model or says it folded (exit 1, no model written)
 if [ -d "$DATA/car_photos" ]; then
-  for c in "pk_2026_Rivian_R1S.png 5100 1963" "pk_Tesla_Model_YL.jpg 4976 1669" "pk_2026_Honda_CR-V.jpg 4694 1689"; do
+  for c in "pk_2026_Rivian_R1S.png 5100 1963" "pk_Tesla_Model_YL.jpg 4976 1669" "pk_2026_Honda_CR-V.jpg 4694 1689" \
+           "pk_1987_Dodge_Ramcharger.jpg 4689 1913"; do
     set -- $c
     check "contour of the real photo $1" "$M" contour "$DATA/car_photos/$1" -o real.csv
     check "$1: height/length within 6 % of the true $3/$2" node -e '
@@ -132,6 +134,20 @@ if [ -d "$DATA/car_photos" ]; then
       console.log(process.argv[3] + ": height/length " + r.toFixed(4) + ", true " + t.toFixed(4));
       if (Math.abs(r / t - 1) > 0.06) process.exit(1);' "$2" "$3" "$1"
   done
+  # a scene, not a studio (sky, hills and a dirt floor behind the Ramcharger; trees and a
+  # test track behind two cars): auto finds the object by GrabCut and says so; the run on
+  # the street exports a morph of the nearer, larger car
+  check "the Ramcharger's scene: the object found by GrabCut" sh -c '"$0" contour "$1" -o scene.csv | grep -q "by GrabCut"' \
+    "$M" "$DATA/car_photos/pk_1987_Dodge_Ramcharger.jpg"
+  check "run on a street scene exports a morph" "$M" run --template sedan \
+    --image "$DATA/car_photos/rembg_car-3_two_cars_street.jpg" -o run_street
+  validate run_street/model.glb
+  check "its report says GrabCut found the object" grep -q '"object_found_by":.*"grabcut"' run_street/report.json
+  check "and the backdrop model alone does not find it (no export)" sh -c '! "$0" run --template sedan --image "$1" \
+    -o run_street_bd --segment backdrop >/dev/null 2>&1 && [ ! -e run_street_bd/model.glb ]' \
+    "$M" "$DATA/car_photos/rembg_car-3_two_cars_street.jpg"
+  expect_exit 2 "--segment wants auto, backdrop or grabcut" "$M" run --template sedan \
+    --image "$DATA/car_photos/rembg_car-3_two_cars_street.jpg" -o run_x --segment magic
   check "run on the real Tesla photo exports a morph" "$M" run --template sedan --image "$DATA/car_photos/pk_Tesla_Model_YL.jpg" -o run_tesla
   validate run_tesla/model.glb
   mkdir -p run_rivian && echo "a previous run's" >run_rivian/model.glb # must not outlive a run that folds
