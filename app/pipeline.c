@@ -288,6 +288,29 @@ mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name
     return st;
 }
 
+int mc_pipeline_rough(const mc_pipeline *p, char *msg, size_t cap)
+{
+    if (!p->have_contour || p->fit_status != MC_OK || !p->fit.frames || !cap)
+        return 0;
+    const mc_quality_summary *qa = &p->fit.q_after[p->tmpl.mesh.part_count],
+                             *qb = &p->fit.q_before[p->tmpl.mesh.part_count];
+    double miss = p->fit.length > 0 ? 100 * p->fit.residual / p->fit.length : 0;
+    size_t extra = qa->error > qb->error ? qa->error - qb->error : 0;
+    int far = miss > 3.0, spoilt = extra > qa->count / 100;
+    if (!far && !spoilt)
+        return 0;
+    char a[128] = "", b[128] = "";
+    if (far)
+        snprintf(a, sizeof a, "the morphed profile misses the contour by up to %.1f %% of the length", miss);
+    if (spoilt)
+        snprintf(b, sizeof b, "%zu elements (%.1f %%) are past an error limit", extra, 100.0 * (double)extra / (double)qa->count);
+    snprintf(msg, cap,
+             "a rough morph: %s%s%s; look at overlay.png (is the contour the object's? are the codes where they "
+             "belong?) and at report.json's quality per part",
+             a, far && spoilt ? ", and " : "", b);
+    return 1;
+}
+
 /* ---- files ---- */
 
 static mc_status write_json(cJSON *root, const char *path, char *msg, size_t cap)
@@ -493,6 +516,12 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddStringToObject(mc, "template", p->template_name);
         cJSON_AddStringToObject(mc, "image", image_name);
         cJSON_AddStringToObject(root, "status", p->fit_status == MC_OK ? "ok" : "inverted elements");
+        char rough[512];
+        cJSON *warn = cJSON_AddArrayToObject(root, "warnings");
+        if (mc_pipeline_rough(p, rough, sizeof rough))
+            cJSON_AddItemToArray(warn, cJSON_CreateString(rough));
+        if (p->contour.touches_border)
+            cJSON_AddItemToArray(warn, cJSON_CreateString("the object touches the frame's edge; the contour follows the edge there"));
         cJSON *img = cJSON_AddObjectToObject(root, "image");
         cJSON_AddNumberToObject(img, "width", im->w);
         cJSON_AddNumberToObject(img, "height", im->h);

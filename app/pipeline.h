@@ -47,6 +47,11 @@ typedef struct mc_pipeline {
     int have_alt, open_arches;
 } mc_pipeline;
 
+/** A fit that stands (nothing folded) but is rough: its largest miss of the contour past
+ *  3 % of the length, or more than 1 % of the elements past an error limit that were not
+ *  before. Returns 1 and says so in msg (what and where to look), else 0. */
+int mc_pipeline_rough(const mc_pipeline *p, char *msg, size_t cap);
+
 /** Loads (a path) or generates ("sedan", "leaf") the template, analyses it for the fit
  *  and prepares the fit. Errors name the file and line (msg). */
 mc_status mc_pipeline_open(mc_pipeline *p, const char *template_spec, const mc_pipeline_options *opt, char *msg,

@@ -227,6 +227,9 @@ static int run_job(const char *cmd, run_args *a)
                    p.fit.codes_eased == 0   ? "held"
                    : p.fit.codes_eased == 1 ? "eased (slid a little: holding them spoilt the mesh)"
                                             : "free (slid along the contour: holding them spoilt the mesh)");
+            char rough[512];
+            if (!code && mc_pipeline_rough(&p, rough, sizeof rough))
+                fprintf(stderr, "morphcam %s: %s: warning: %s\n", cmd, a->image, rough);
             if (code)
                 printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph folds elements%s)\n",
                        a->dir, p.stale_removed ? "; a previous run's model there was removed" : "");

@@ -148,7 +148,13 @@ if [ -d "$DATA/car_photos" ]; then
     "$M" "$DATA/car_photos/rembg_car-3_two_cars_street.jpg"
   expect_exit 2 "--segment wants auto, backdrop or grabcut" "$M" run --template sedan \
     --image "$DATA/car_photos/rembg_car-3_two_cars_street.jpg" -o run_x --segment magic
-  check "run on the real Tesla photo exports a morph" "$M" run --template sedan --image "$DATA/car_photos/pk_Tesla_Model_YL.jpg" -o run_tesla
+  "$M" run --template sedan --image "$DATA/car_photos/pk_Tesla_Model_YL.jpg" -o run_tesla >/dev/null 2>tesla.err
+  check "run on the real Tesla photo exports a morph, not a rough one" sh -c '[ -f run_tesla/model.glb ] &&
+    ! grep -q "rough morph" tesla.err && grep -q "\"warnings\":.*\[\]" run_tesla/report.json'
+  # the Bronco (a lifted truck on oversize tyres): exported, but said to be rough
+  "$M" run --template sedan --image "$DATA/car_photos/pk_1979_Ford_Bronco.png" -o run_bronco >/dev/null 2>bronco.err; rc=$?
+  check "run on the Bronco: exit 0, a rough morph, said on stderr and in the report" sh -c '[ "$0" = 0 ] &&
+    grep -q "warning: a rough morph" bronco.err && grep -q "\"warnings\":.*rough morph" run_bronco/report.json' "$rc"
   validate run_tesla/model.glb
   mkdir -p run_rivian && echo "a previous run's" >run_rivian/model.glb # must not outlive a run that folds
   "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Rivian_R1S.png" -o run_rivian >/dev/null 2>rivian.err; rc=$?
