@@ -3,7 +3,8 @@
  * bundled demo photo and the pictures in docs/.
  * usage: studio_frame STYLE(0 sedan, 1 hatchback, 2 SUV, 3 coupe, 4 leaf; a trailing 'o':
  *        open arches, no wheels; 's': a soft shadow under it; 'p': the empty studio, a
- *        background plate for the same frame) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
+ *        background plate for the same frame; 'w': a scene, a wall of panels over a kerb
+ *        and asphalt, instead of the studio) COLOUR(0 clay, 1 grey, 2 dark) SEED OUT.png [W H] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +21,7 @@ int main(int argc, char **argv)
     studio p = {w, h, atoi(argv[1]), atoi(argv[2]), (unsigned)atoi(argv[3]), 0, 1, 90, 0.008, 0.7, 0, 0};
     p.open_arches = strchr(argv[1], 'o') != NULL;
     p.shadow = strchr(argv[1], 's') != NULL;
+    p.scene = strchr(argv[1], 'w') != NULL;
     studio_frame f;
     if (!studio_render(&p, &f))
         return 1;
