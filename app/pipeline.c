@@ -529,6 +529,7 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddBoolToObject(img, "object_touches_border", p->contour.touches_border);
         cJSON_AddNumberToObject(img, "contour_points", (double)p->contour.count);
         cJSON_AddNumberToObject(img, "shadow_left_out_frac", p->contour.shadow_frac);
+        cJSON_AddStringToObject(img, "segment_mode", mc_segment_mode_name(p->opt.segment));
         cJSON_AddStringToObject(img, "object_found_by",
                                 p->segment.segmented ? "grabcut" : p->contour.from_alpha ? "alpha" : "backdrop");
         cJSON_AddNumberToObject(img, "backdrop_residual",

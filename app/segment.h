@@ -1,9 +1,9 @@
 /* Finding the object in a photo of a scene: where the backdrop is not a studio's plain
  * wall (a street, a rock wall, a corrugated shed), the backdrop model of mc_contour_find
  * cannot tell the object from the scene. There the object is segmented by GrabCut
- * (OpenCV: colour models of object and scene, refined by a graph cut, started from a
- * box a little inside the frame), and its mask goes to mc_contour_find as an alpha
- * channel: the snake and the polish still put the contour on the image's edges.
+ * (OpenCV: colour models of object and scene, refined by a graph cut), and its mask goes
+ * to mc_contour_find as an alpha channel: the snake and the polish still put the contour
+ * on the image's edges.
  * Depends on mc/contour.h. */
 #ifndef MC_APP_SEGMENT_H
 #define MC_APP_SEGMENT_H
@@ -30,10 +30,15 @@ const char *mc_segment_mode_name(mc_segment_mode m);
 #define MC_SEGMENT_SCENE_RESIDUAL 0.03
 
 /** GrabCut on channels (1 or 3 planes in [0, 1], w x h), at work_px on the longer side
- *  (0: 480), `iterations` rounds (0: 3), started from the frame less 2 % on every side
- *  (that margin is taken as scene). Writes 1 (object) or 0 into alpha, a caller-owned
- *  plane of the channels' size, smoothly resampled. MC_ERR_NUMERIC when nothing is
- *  found; MC_ERR_INVALID_ARG; MC_ERR_NOMEM. */
+ *  (0: 480), `iterations` rounds (0: 3). The frame's margin (2 % on every side) is
+ *  scene. It starts from colour (probably object: what is far from all the margins'
+ *  colours), and where that object comes out torn (compactness perimeter^2 / area past
+ *  45), from the box inside the margin alone. The object is opened (a strip of the scene
+ *  thinner than a body goes) and kept to its largest piece, holes filled. Writes 1
+ *  (object) or 0 into alpha, a caller-owned plane of the channels' size, smoothly
+ *  resampled. Deterministic: OpenCV's generator is seeded for it and put back.
+ *  MC_ERR_NUMERIC when nothing is found (or the whole box is); MC_ERR_INVALID_ARG;
+ *  MC_ERR_NOMEM. */
 mc_status mc_segment_grabcut(const mc_plane *channels, int channel_count, int work_px, int iterations,
                              mc_plane *alpha);
 
