@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "common_studio.h"
+#include "segment.h"
 #include "draw.h"
 
 static double now(void)
@@ -132,6 +133,31 @@ int main(int argc, char **argv)
         free(buf);
         free(gs);
         mc_contour_result_free(&keep);
+        studio_free(&f);
+    }
+    /* a scene instead of a studio (a wall of panels over a kerb and asphalt): the whole
+     * contour with the segmentation that auto chooses there (GrabCut) */
+    printf("\nscene frames, 1280x720 (auto: the backdrop model's attempt, then GrabCut, then the contour)\n");
+    printf("%-9s %12s %12s %10s  %s\n", "style", "GrabCut ms", "whole ms", "residual", "mean / p95 / max px");
+    for (int st = 0; st < 4; st++) {
+        static const char *const names[4] = {"sedan", "hatchback", "SUV", "coupe"};
+        studio p = {1280, 720, st, 2, 52u + (unsigned)st, 1, 1, 90, 0.008, 0.7, 0, 1};
+        studio_frame f;
+        if (!studio_render(&p, &f))
+            return 1;
+        mc_plane ch[3];
+        for (int k = 0; k < 3; k++)
+            ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+        mc_contour_result r;
+        mc_segment_info si;
+        double t0 = now();
+        if (mc_segment_contour(ch, 3, NULL, NULL, NULL, MC_SEGMENT_AUTO, NULL, &r, &si))
+            return 1;
+        double whole = (now() - t0) * 1e3;
+        studio_score sc = studio_compare(&f, r.xy, r.count);
+        printf("%-9s %12.0f %12.0f %10.3f  %.3f / %.3f / %.2f%s\n", names[st], si.ms_segment, whole, si.backdrop_residual,
+               sc.mean, sc.p95, sc.max, si.segmented ? "" : " (not segmented)");
+        mc_contour_result_free(&r);
         studio_free(&f);
     }
     if (overlays) {
