@@ -208,7 +208,10 @@ static int run_job(const char *cmd, run_args *a)
             const mc_quality_summary *qa = &p.fit.q_after[p.tmpl.mesh.part_count],
                                      *qb = &p.fit.q_before[p.tmpl.mesh.part_count];
             double mm = (p.tmpl.mesh.frame.unit_m > 0 ? p.tmpl.mesh.frame.unit_m : 0.001) * 1000;
-            if (p.segment.segmented)
+            if (p.segment.segmented && p.opt.segment == MC_SEGMENT_GRABCUT)
+                printf("%s: the object was found by GrabCut (--segment grabcut, %.0f ms)\n", a->image,
+                       p.segment.ms_segment);
+            else if (p.segment.segmented)
                 printf("%s: a scene, not a plain backdrop (border residual %.3f): the object was found by GrabCut "
                        "(%.0f ms)\n",
                        a->image, p.segment.backdrop_residual, p.segment.ms_segment);
