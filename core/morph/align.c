@@ -301,6 +301,47 @@ static double icp(const double *q, size_t K, const double *T, size_t M, const mc
     return rms;
 }
 
+/* Which end of a side view is its front: the top of its outline, over the first and
+ * the last 30 % of its length, one mean height each (v up; `down`: the points' y runs
+ * down, as an image's). Returns (last - first) / height: over 0 the first end is lower
+ * (a car's hood: the front), under 0 the last. */
+static double low_end(const double *pts, size_t n, int down)
+{
+    enum { B = 50 };
+    double top[B], umin = INFINITY, umax = -INFINITY, vmin = INFINITY, vmax = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        double v = down ? -pts[2 * i + 1] : pts[2 * i + 1];
+        umin = fmin(umin, pts[2 * i]);
+        umax = fmax(umax, pts[2 * i]);
+        vmin = fmin(vmin, v);
+        vmax = fmax(vmax, v);
+    }
+    if (!(umax > umin) || !(vmax > vmin))
+        return 0;
+    for (int b = 0; b < B; b++)
+        top[b] = -INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        int b = (int)((pts[2 * i] - umin) / (umax - umin) * B);
+        b = b < 0 ? 0 : b > B - 1 ? B - 1 : b;
+        double v = down ? -pts[2 * i + 1] : pts[2 * i + 1];
+        top[b] = fmax(top[b], v);
+    }
+    double a = 0, z = 0;
+    int na = 0, nz = 0;
+    for (int b = 0; b < B; b++) {
+        if (!isfinite(top[b]))
+            continue;
+        if (b < 15) {
+            a += top[b];
+            na++;
+        } else if (b >= B - 15) {
+            z += top[b];
+            nz++;
+        }
+    }
+    return na && nz ? (z / nz - a / na) / (vmax - vmin) : 0;
+}
+
 mc_status mc_align(const double *xy, size_t n, const mc_polygon *tmpl, const mc_align_params *params,
                    mc_similarity *out, double *rms_out)
 {
@@ -346,9 +387,18 @@ mc_status mc_align(const double *xy, size_t n, const mc_polygon *tmpl, const mc_
     /* a free orientation (a leaf on the table): start from the angle between the two
      * contours' principal axes, both ways round; else from level */
     int free_turn = p.rotate && p.max_rotation_deg >= 90;
+    /* facing, in a side view: where both outlines have one end clearly lower than the other
+     * (a car's hood against its tail: 8 % of the height or more), the lower ends match;
+     * else (a box, a pickup with its bed as low as its hood) the better fit decides */
+    int only = -1;
+    if (p.facing == MC_FACING_AUTO && !free_turn) {
+        double ci = low_end(img, K, 1), ct = low_end(T, M, 0);
+        if (fabs(ci) >= 0.08 && fabs(ct) >= 0.08)
+            only = (ci > 0) != (ct > 0);
+    }
     double best = INFINITY;
     for (int mir = 0; mir < 2; mir++) {
-        if ((p.facing == MC_FACING_SAME && mir) || (p.facing == MC_FACING_MIRRORED && !mir))
+        if ((p.facing == MC_FACING_SAME && mir) || (p.facing == MC_FACING_MIRRORED && !mir) || (only >= 0 && mir != only))
             continue;
         for (size_t i = 0; i < K; i++) {
             q[2 * i] = mir ? -img[2 * i] : img[2 * i];

@@ -155,6 +155,13 @@ if [ -d "$DATA/car_photos" ]; then
   "$M" run --template sedan --image "$DATA/car_photos/pk_1979_Ford_Bronco.png" -o run_bronco >/dev/null 2>bronco.err; rc=$?
   check "run on the Bronco: exit 0, a rough morph, said on stderr and in the report" sh -c '[ "$0" = 0 ] &&
     grep -q "warning: a rough morph" bronco.err && grep -q "\"warnings\":.*rough morph" run_bronco/report.json' "$rc"
+  # facing: the Bronco faces right, the Hummer (a panelled wall behind it, GrabCut) left; on
+  # both boxy bodies the better fit alone took the wrong one, the lower end (the hood) does not
+  check "the Bronco is fitted mirrored (it faces right)" grep -q '"mirrored":[[:space:]]*true' run_bronco/report.json
+  check "run on the Hummer exports a morph, not mirrored (it faces left)" sh -c '"$0" run --template sedan --image "$1" \
+    -o run_hummer >/dev/null && grep -q "\"mirrored\":[[:space:]]*false" run_hummer/report.json' \
+    "$M" "$DATA/car_photos/pk_2026_GMC_HUMMER_EV_SUV.jpg"
+  validate run_hummer/model.glb
   validate run_tesla/model.glb
   mkdir -p run_rivian && echo "a previous run's" >run_rivian/model.glb # must not outlive a run that folds
   "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Rivian_R1S.png" -o run_rivian >/dev/null 2>rivian.err; rc=$?

@@ -26,7 +26,8 @@ typedef enum mc_scale_mode {
 } mc_scale_mode;
 
 typedef enum mc_facing {
-    MC_FACING_AUTO = 0, /* whichever of the two fits better */
+    MC_FACING_AUTO = 0, /* side view: the lower ends matched (a car's hood) where both outlines have
+                           one clearly lower, else whichever of the two fits better */
     MC_FACING_SAME,     /* the photo's object faces as the template's view draws it */
     MC_FACING_MIRRORED  /* the other way */
 } mc_facing;

@@ -397,6 +397,58 @@ static void in_a_shadow(void **state)
     ctx_free(&c);
 }
 
+/* Facing: the photo of a car that faces right (its contour mirrored) is fitted mirrored,
+ * and every code lands on the mirror of where it lands on the photo as taken, to 0.5 %
+ * of the length (the morph is the same one, mirrored). Facing is read from which end of
+ * the outline is lower (the hood) where one clearly is, as on all four styles here. */
+static void faces_right(void **state)
+{
+    (void)state;
+    tmpl_ctx c;
+    ctx_init(&c, 0);
+    for (int style = 0; style < 4; style++) {
+        studio p = {1280, 720, style, style % 3, 30u + (unsigned)style, 0, 1, 90, 0.008, 0.7, 0, 0};
+        studio_frame f;
+        mc_contour_result r;
+        assert_true(photo_contour(&p, &f, &r));
+        mc_fit_params fp;
+        memset(&fp, 0, sizeof fp);
+        fp.align.anchor_bottom = 1;
+        assert_int_equal(mc_fit_frame(&c.fit, r.xy, r.count, &fp), MC_OK);
+        assert_int_equal(c.fit.sim.mirrored, 0);
+        size_t F = c.prof.feature_count;
+        double *hit = malloc(2 * F * sizeof *hit);
+        for (size_t k = 0; k < F; k++)
+            memcpy(hit + 2 * k, c.fit.hits[k].xy, 2 * sizeof *hit);
+        double xl = 1e30, xr = -1e30;
+        for (size_t i = 0; i < r.count; i++) {
+            xl = fmin(xl, r.xy[2 * i]);
+            xr = fmax(xr, r.xy[2 * i]);
+            r.xy[2 * i] = 1279 - r.xy[2 * i];
+        }
+        /* the mirrored outline runs the other way round: reversed, it is counter-clockwise again */
+        for (size_t i = 0, j = r.count - 1; i < j; i++, j--)
+            for (int d = 0; d < 2; d++) {
+                double t = r.xy[2 * i + d];
+                r.xy[2 * i + d] = r.xy[2 * j + d];
+                r.xy[2 * j + d] = t;
+            }
+        assert_int_equal(mc_fit_frame(&c.fit, r.xy, r.count, &fp), MC_OK);
+        assert_int_equal(c.fit.sim.mirrored, 1);
+        double worst = 0;
+        for (size_t k = 0; k < F; k++)
+            worst = fmax(worst, hypot(1279 - c.fit.hits[k].xy[0] - hit[2 * k], c.fit.hits[k].xy[1] - hit[2 * k + 1]));
+        print_message("%-9s facing right: fitted mirrored, codes within %.2f %% of the length of the mirror of those "
+                      "facing left\n",
+                      style_name[style], 100 * worst / (xr - xl));
+        assert_true(worst <= 0.005 * (xr - xl));
+        free(hit);
+        mc_contour_result_free(&r);
+        studio_free(&f);
+    }
+    ctx_free(&c);
+}
+
 /* A clay buck: generated photos with the arches cut out and no wheels. The sedan with
  * wheels finds no tyres (MC_ADJUSTED before any morph; on photos with wheels it finds
  * them); the sedan without wheels then meets the silhouette floor, with all 15 codes,
@@ -781,6 +833,7 @@ int main(void)
         cmocka_unit_test(rigid_and_fixed_regions),
         cmocka_unit_test(sedan_onto_four_styles), cmocka_unit_test(in_a_shadow),
         cmocka_unit_test(open_arches),
+        cmocka_unit_test(faces_right),
         cmocka_unit_test(leaf_onto_leaves),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
