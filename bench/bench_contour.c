@@ -65,7 +65,7 @@ int main(int argc, char **argv)
            "ref ns/px", "snake ms", "prep ms", "total ms", "accuracy mean/p95/max px");
     for (int s = 0; s < 3; s++) {
         int W = sizes[s][0], H = sizes[s][1];
-        studio p = {W, H, 0, 0, 5, 0, 0, 90, 0.008, 0.7, 0, 0};
+        studio p = {W, H, 0, 0, 5, 0, 0, 90, 0.008, 0.7, 0, 0, 0};
         studio_frame f;
         if (!studio_render(&p, &f))
             return 1;
@@ -141,7 +141,7 @@ int main(int argc, char **argv)
     printf("%-9s %12s %12s %10s  %s\n", "style", "GrabCut ms", "whole ms", "residual", "mean / p95 / max px");
     for (int st = 0; st < 4; st++) {
         static const char *const names[4] = {"sedan", "hatchback", "SUV", "coupe"};
-        studio p = {1280, 720, st, 2, 52u + (unsigned)st, 1, 1, 90, 0.008, 0.7, 0, 1};
+        studio p = {1280, 720, st, 2, 52u + (unsigned)st, 1, 1, 90, 0.008, 0.7, 0, 1, 0};
         studio_frame f;
         if (!studio_render(&p, &f))
             return 1;
@@ -164,7 +164,7 @@ int main(int argc, char **argv)
         static const char *const sn[4] = {"sedan", "hatchback", "suv", "coupe"}, *const cn[3] = {"clay", "grey", "dark"};
         for (int st = 0; st < 4; st++) {
             int colour = st % 3;
-            studio p = {1280, 720, st, colour, 21u + (unsigned)st, 0, 0, 90, 0.008, 0.7, 0, 0};
+            studio p = {1280, 720, st, colour, 21u + (unsigned)st, 0, 0, 90, 0.008, 0.7, 0, 0, 0};
             studio_frame f;
             if (!studio_render(&p, &f))
                 return 1;

@@ -36,7 +36,7 @@ int main(int argc, char **argv)
            "morph", "quality", "fit", "write");
     for (int st = 0; st < 4; st++)
         for (int k = 0; k < frames; k++) {
-            studio sp = {1280, 720, st, 0, 300u + (unsigned)(st * 17 + k), 0, 1, 90, 0.008, 0.7, 0, 0};
+            studio sp = {1280, 720, st, 0, 300u + (unsigned)(st * 17 + k), 0, 1, 90, 0.008, 0.7, 0, 0, 0};
             studio_frame f;
             if (!studio_render(&sp, &f))
                 return 1;

@@ -20,7 +20,7 @@ int main(int argc, char **argv)
     }
     int style = atoi(argv[1]), colour = atoi(argv[2]);
     unsigned seed = (unsigned)atoi(argv[3]);
-    studio p = {1280, 720, style, colour, seed, argc > 5, 1, 90, 0.008, 0.7, 0, 0};
+    studio p = {1280, 720, style, colour, seed, argc > 5, 1, 90, 0.008, 0.7, 0, 0, 0};
     p.open_arches = strchr(argv[1], 'o') != NULL;
     studio_frame f;
     if (!studio_render(&p, &f))

@@ -18,7 +18,7 @@ int main(int argc, char **argv)
         return 2;
     }
     int w = argc > 6 ? atoi(argv[5]) : 1280, h = argc > 6 ? atoi(argv[6]) : 720;
-    studio p = {w, h, atoi(argv[1]), atoi(argv[2]), (unsigned)atoi(argv[3]), 0, 1, 90, 0.008, 0.7, 0, 0};
+    studio p = {w, h, atoi(argv[1]), atoi(argv[2]), (unsigned)atoi(argv[3]), 0, 1, 90, 0.008, 0.7, 0, 0, 0};
     p.open_arches = strchr(argv[1], 'o') != NULL;
     p.shadow = strchr(argv[1], 's') != NULL;
     p.scene = strchr(argv[1], 'w') != NULL;

@@ -26,6 +26,7 @@ typedef struct studio {
     double noise, blur_px;
     int open_arches; /* cars: no wheels, the arches cut out of the body (a clay buck) */
     int scene;       /* not a studio: a wall of coloured panels behind, asphalt with a kerb below */
+    int contact;     /* cars: a dark, sharp contact shadow on the floor from tyre to tyre */
 } studio;
 
 typedef struct studio_frame {
@@ -350,6 +351,10 @@ static inline int studio_render(const studio *p, studio_frame *f)
                             for (int k = 0; k < 3; k++)
                                 c[k] = (float)(c[k] * sh);
                         }
+                        if (p->contact && f->wheel[0][2] > 0 && yy > ground - 0.012 * H && yy < ground &&
+                            xx > f->wheel[0][0] - 0.5 * f->wheel[0][2] && xx < f->wheel[1][0] + 0.5 * f->wheel[1][2])
+                            for (int k = 0; k < 3; k++)
+                                c[k] *= 0.15f;
                     } else if (mat == 1) {
                         double shade = 0.75 + 0.35 * (1 - (yy - bmin) / (bmax - bmin + 1));
                         double spec = p->specular ? 0.30 * exp(-((yy - band_y) / (0.012 * H)) * ((yy - band_y) / (0.012 * H))) : 0;

@@ -442,6 +442,105 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
  * their field can pull the snake in. With a mask that follows the outline to a few
  * pixels, the edge map is kept to depth d0 inside it and faded out by depth d1
  * (sd: the signed distance to the mask's outline, working pixels). */
+/* A dark contact shadow on the floor between a car's tyres joins them along the ground
+ * and encloses the light gap under the body: filling holes would close that gap into the
+ * object. A filled hole (in `filled`, not in `raw`) that reaches down to the object's
+ * lowest tenth, is at least a sixth of its length wide, and has under it (column by
+ * column, in four of five columns) a strip of the mask no thicker than a tenth of
+ * the object's height, is the floor's: the hole is opened again and the strip under it
+ * cleared, in `filled` and in `raw`. Returns the pixels taken out; *strip_px gets the strip's thickness (the
+ * thickest column's), *bottom the object's lowest row. scratch: 2 w h ints. */
+static size_t open_floor_gaps(unsigned char *filled, unsigned char *raw, int w, int h, int *scratch,
+                              int *strip_px, int *bottom)
+{
+    *strip_px = 0;
+    *bottom = -1;
+    int y0 = h, y1 = -1, x0 = w, x1 = -1;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            if (filled[(size_t)y * w + x]) {
+                y0 = y < y0 ? y : y0;
+                y1 = y > y1 ? y : y1;
+                x0 = x < x0 ? x : x0;
+                x1 = x > x1 ? x : x1;
+            }
+    if (y1 < 0)
+        return 0;
+    int oh = y1 - y0 + 1, ow = x1 - x0 + 1;
+    size_t N = (size_t)w * h, out = 0;
+    int *lab = scratch, *stack = scratch + N;
+    for (size_t i = 0; i < N; i++)
+        lab[i] = 0;
+    int id = 0;
+    for (size_t s0 = 0; s0 < N; s0++) {
+        if (!filled[s0] || raw[s0] || lab[s0])
+            continue;
+        /* one hole: its extent */
+        id++;
+        size_t sp = 0;
+        stack[sp++] = (int)s0;
+        lab[s0] = id;
+        int hx0 = w, hx1 = -1, hy1 = -1;
+        while (sp) {
+            int c = stack[--sp], x = c % w, y = c / w;
+            hx0 = x < hx0 ? x : hx0;
+            hx1 = x > hx1 ? x : hx1;
+            hy1 = y > hy1 ? y : hy1;
+            const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+            for (int k = 0; k < 4; k++) {
+                int a = x + dx[k], b = y + dy[k];
+                if (a < 0 || b < 0 || a >= w || b >= h)
+                    continue;
+                size_t q = (size_t)b * w + a;
+                if (filled[q] && !raw[q] && !lab[q]) {
+                    lab[q] = id;
+                    stack[sp++] = (int)q;
+                }
+            }
+        }
+        if (hy1 < y1 - oh / 10 || (hx1 - hx0 + 1) * 6 < ow)
+            continue;
+        /* the strip under it, column by column: from the hole's lowest pixel to the mask's */
+        int thin = 0, cols = 0;
+        for (int x = hx0; x <= hx1; x++) {
+            int hb = -1;
+            for (int y = y1; y >= y0 && hb < 0; y--)
+                if (lab[(size_t)y * w + x] == id)
+                    hb = y;
+            if (hb < 0)
+                continue;
+            int yb = hb;
+            while (yb + 1 < h && filled[(size_t)(yb + 1) * w + x])
+                yb++;
+            cols++;
+            thin += (yb - hb) * 10 <= oh;
+            if ((yb - hb) * 10 <= oh && yb - hb > *strip_px)
+                *strip_px = yb - hb;
+        }
+        if (!cols || thin * 5 < cols * 4)
+            continue;
+        *bottom = y1;
+        for (int x = hx0; x <= hx1; x++) {
+            int hb = -1;
+            for (int y = y1; y >= y0 && hb < 0; y--)
+                if (lab[(size_t)y * w + x] == id)
+                    hb = y;
+            if (hb < 0)
+                continue;
+            for (int y = hb; y < h && filled[(size_t)y * w + x]; y++) {
+                filled[(size_t)y * w + x] = raw[(size_t)y * w + x] = 0;
+                out++;
+            }
+        }
+        for (size_t i = 0; i < N; i++)
+            if (lab[i] == id && filled[i]) {
+                filled[i] = 0;
+                out++;
+            }
+    }
+    return out;
+}
+
 static void fade_interior_edges(mc_plane *f, const float *sd, double d0, double d1)
 {
     for (int y = 0; y < f->h; y++)
@@ -833,6 +932,22 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         size_t second = 0;
         memcpy(mcopy, mask, n);
         mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second);
+        int strip = 0, ybot = -1;
+        if (!out->from_alpha && !p.keep_shadow && mask_close &&
+            open_floor_gaps(mcopy, mask, w, h, iscratch, &strip, &ybot) && ybot >= 0) {
+            /* the floor's strip out; where it ran on past the tyres (thin feet along the
+             * ground) an opening over the strip's rows takes it, then what is left of the
+             * object once more (the gap now open) */
+            int r = strip / 2 + 1;
+            memcpy(mcopy, mask, n);
+            morph_square(mcopy, w, h, r, 0, mtmp);
+            morph_square(mcopy, w, h, r, 1, mtmp);
+            for (int y = ybot - 2 * strip; y < h; y++)
+                if (y >= 0)
+                    memcpy(mask + (size_t)y * w, mcopy + (size_t)y * w, (size_t)w);
+            memcpy(mcopy, mask, n);
+            mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second);
+        }
         if (second * 10 >= area && area > 0) {
             int r = (int)(0.015 * (w > h ? w : h) + 0.5);
             if (r < 2)

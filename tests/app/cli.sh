@@ -120,8 +120,9 @@ expect_exit 2 "not a Portable Float Map" "$M" gvf --edge noise.png -o x.pfm
 # contour's height/length ratio against the manifest's true sizes, within 6 % (the
 # CR-V's contour takes in its roof's shark-fin antenna, 1.2 % of its height, and the
 # camera's height adds some), a run on one of them that exports (not folded), and a
-# run on the Rivian, whose contour takes in the dark contact shadow between its wheels:
-# it either exports a valid model or says it folded (exit 1, no model written)
+# run on the Rivian (a dark contact shadow between its wheels, now left out with the
+# floor under it): it either exports a valid model or says it folded (exit 1, no model
+# written, a stale one removed)
 if [ -d "$DATA/car_photos" ]; then
   for c in "pk_2026_Rivian_R1S.png 5100 1963" "pk_Tesla_Model_YL.jpg 4976 1669" "pk_2026_Honda_CR-V.jpg 4694 1689" \
            "pk_1987_Dodge_Ramcharger.jpg 4689 1913"; do

@@ -19,7 +19,7 @@ static const char *const colour_name[3] = {"clay", "grey", "dark"};
 
 static int frame(int style, int colour, unsigned seed, int scene, studio_frame *f, mc_plane ch[3])
 {
-    studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, scene};
+    studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, scene, 0};
     if (!studio_render(&p, f))
         return 0;
     for (int k = 0; k < 3; k++)

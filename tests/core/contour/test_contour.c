@@ -49,7 +49,7 @@ static size_t crossings(const double *xy, size_t n)
 
 static studio_score run_frame(int style, int colour, unsigned seed, int shadow, int specular, int *ok)
 {
-    studio p = {1280, 720, style, colour, seed, shadow, specular, 90, 0.008, 0.7, 0, 0};
+    studio p = {1280, 720, style, colour, seed, shadow, specular, 90, 0.008, 0.7, 0, 0, 0};
     studio_frame f;
     studio_score sc = {1e9, 1e9, 1e9};
     *ok = studio_render(&p, &f);
@@ -99,6 +99,41 @@ static void specular_band(void **state)
                 assert_true(sc.p95 < 1.0);
                 assert_true(sc.max < 3.0);
             }
+}
+
+/* A dark, sharp contact shadow on the floor from tyre to tyre (as under a real car in a
+ * studio): it joins the tyres along the ground and encloses the light gap under the body,
+ * which a hole fill would close into the object (mean 10-16 px, max 48-80 px, before).
+ * The floor's strip is taken out and the gap left open. What the floor's max does not
+ * reach yet: under each tyre the strip is wider than the tyre's bottom and stays as a
+ * flat foot (15-19 px at its corner), so mean and p95 are asserted at the level reached
+ * (CONTACT_MEAN_PX, CONTACT_P95_PX), the max printed. */
+#define CONTACT_MEAN_PX 0.6
+#define CONTACT_P95_PX 3.0
+static void contact_shadow(void **state)
+{
+    (void)state;
+    double worst = 0;
+    for (int style = 0; style < 4; style++)
+        for (int colour = 0; colour < 3; colour++) {
+            studio p = {1280, 720, style, colour, 400u + (unsigned)(3 * style + colour), 1, 1, 90, 0.008, 0.7, 0, 0, 1};
+            studio_frame f;
+            assert_true(studio_render(&p, &f));
+            mc_plane ch[3];
+            for (int k = 0; k < 3; k++)
+                ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+            mc_contour_result r;
+            assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+            studio_score sc = studio_compare(&f, r.xy, r.count);
+            print_message("%-9s %-4s with a contact shadow: mean %.3f p95 %.3f max %.2f px\n", style_name[style],
+                          colour_name[colour], sc.mean, sc.p95, sc.max);
+            assert_true(sc.mean < CONTACT_MEAN_PX);
+            assert_true(sc.p95 < CONTACT_P95_PX);
+            worst = fmax(worst, sc.max);
+            mc_contour_result_free(&r);
+            studio_free(&f);
+        }
+    print_message("contact shadow: worst max %.2f px\n", worst);
 }
 
 static void grey_band_seeds(void **state)
@@ -203,7 +238,7 @@ static void antenna(void **state)
     (void)state;
     /* a thin dark antenna on the roof (6 x 70 px) is in the contour by default, and
      * off it with a minimum width: the body profile then meets the floor */
-    studio p = {1280, 720, 0, 0, 61, 1, 1, 90, 0.008, 0.7, 0, 0};
+    studio p = {1280, 720, 0, 0, 61, 1, 1, 90, 0.008, 0.7, 0, 0, 0};
     studio_frame f;
     assert_true(studio_render(&p, &f));
     double top = 1e9, ax = 0;
@@ -246,7 +281,7 @@ static void background_plate(void **state)
      * from it, and its shadow, darker than the plate but of its colour, is left out */
     for (int style = 0; style < 4; style++)
         for (int colour = 0; colour < 3; colour += 2) {
-            studio p = {1280, 720, style, colour, 300u + (unsigned)(3 * style + colour), 1, 1, 90, 0.008, 0.7, 0, 0};
+            studio p = {1280, 720, style, colour, 300u + (unsigned)(3 * style + colour), 1, 1, 90, 0.008, 0.7, 0, 0, 0};
             studio_frame f;
             assert_true(studio_render(&p, &f));
             float *plate = malloc(sizeof(float) * 3 * 1280 * 720);
@@ -332,6 +367,7 @@ int main(void)
         cmocka_unit_test(grey_bodies),                 cmocka_unit_test(soft_shadow),
         cmocka_unit_test(antenna),                     cmocka_unit_test(background_plate),
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
+        cmocka_unit_test(contact_shadow),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

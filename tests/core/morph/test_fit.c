@@ -346,7 +346,7 @@ static void sedan_onto_four_styles(void **state)
         for (int colour = 0; colour < 3; colour += 2)
             for (unsigned seed = 0; seed < 2; seed++) {
                 studio p = {1280, 720, style, colour, 50u + seed * 13 + (unsigned)(3 * style + colour), 0, 1,
-                            90,   0.008, 0.7, 0, 0};
+                            90,   0.008, 0.7, 0, 0, 0};
                 fit_score s;
                 assert_true(fit_one(&c, &p, &s));
                 assert_true(s.iou >= 0.98);
@@ -386,7 +386,7 @@ static void in_a_shadow(void **state)
     tmpl_ctx c;
     ctx_init(&c, 0);
     for (int style = 0; style < 4; style++) {
-        studio p = {1280, 720, style, 0, 20u + (unsigned)style, 1, 1, 90, 0.008, 0.7, 0, 0};
+        studio p = {1280, 720, style, 0, 20u + (unsigned)style, 1, 1, 90, 0.008, 0.7, 0, 0, 0};
         fit_score s;
         assert_true(fit_one(&c, &p, &s));
         assert_true(s.iou >= 0.98);
@@ -407,7 +407,7 @@ static void faces_right(void **state)
     tmpl_ctx c;
     ctx_init(&c, 0);
     for (int style = 0; style < 4; style++) {
-        studio p = {1280, 720, style, style % 3, 30u + (unsigned)style, 0, 1, 90, 0.008, 0.7, 0, 0};
+        studio p = {1280, 720, style, style % 3, 30u + (unsigned)style, 0, 1, 90, 0.008, 0.7, 0, 0, 0};
         studio_frame f;
         mc_contour_result r;
         assert_true(photo_contour(&p, &f, &r));
@@ -464,7 +464,7 @@ static void open_arches(void **state)
     double worst_code = 0;
     for (int style = 0; style < 4; style++)
         for (int open = 0; open < 2; open++) {
-            studio p = {1280, 720, style, 0, 90u + (unsigned)style, 0, 1, 90, 0.008, 0.7, open, 0};
+            studio p = {1280, 720, style, 0, 90u + (unsigned)style, 0, 1, 90, 0.008, 0.7, open, 0, 0};
             studio_frame f;
             mc_contour_result r;
             assert_true(photo_contour(&p, &f, &r));
@@ -521,7 +521,7 @@ static void rigid_and_fixed_regions(void **state)
     fp.fixed_sets = fixed;
     fp.fixed_set_count = 1;
     assert_int_equal(mc_fit_init(&fit, &m, &prof, &fp), MC_OK);
-    studio p = {1280, 720, 3, 0, 8, 0, 1, 90, 0.008, 0.7, 0, 0};
+    studio p = {1280, 720, 3, 0, 8, 0, 1, 90, 0.008, 0.7, 0, 0, 0};
     studio_frame f;
     mc_contour_result r;
     assert_true(photo_contour(&p, &f, &r));
@@ -564,7 +564,7 @@ static void leaf_onto_leaves(void **state)
     tmpl_ctx c;
     ctx_init(&c, 1);
     for (unsigned seed = 0; seed < 4; seed++) {
-        studio p = {1280, 720, 4, 0, 70u + seed, 0, 1, 90, 0.008, 0.7, 0, 0};
+        studio p = {1280, 720, 4, 0, 70u + seed, 0, 1, 90, 0.008, 0.7, 0, 0, 0};
         fit_score s;
         assert_true(fit_one(&c, &p, &s));
         assert_true(s.iou >= 0.98);
@@ -784,7 +784,7 @@ static void the_lattice_pair_is_the_fit(void **state)
     /* the saved pair (CB0, CB1) applied to the template gives the fit's body nodes */
     tmpl_ctx c;
     ctx_init(&c, 0);
-    studio p = {1280, 720, 3, 0, 5, 0, 1, 90, 0.008, 0.7, 0, 0};
+    studio p = {1280, 720, 3, 0, 5, 0, 1, 90, 0.008, 0.7, 0, 0, 0};
     fit_score s;
     assert_true(fit_one(&c, &p, &s));
     double *x = malloc(3 * c.mesh.node_count * sizeof *x);
