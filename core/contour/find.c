@@ -442,6 +442,15 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
  * their field can pull the snake in. With a mask that follows the outline to a few
  * pixels, the edge map is kept to depth d0 inside it and faded out by depth d1
  * (sd: the signed distance to the mask's outline, working pixels). */
+/* the lowest row of hole `id` in column x (rows y0..y1), -1 where it has none */
+static int hole_bottom(const int *lab, int w, int x, int y0, int y1, int id)
+{
+    for (int y = y1; y >= y0; y--)
+        if (lab[(size_t)y * w + x] == id)
+            return y;
+    return -1;
+}
+
 /* A dark contact shadow on the floor between a car's tyres joins them along the ground
  * and encloses the light gap under the body: filling holes would close that gap into the
  * object. A filled hole (in `filled`, not in `raw`) that reaches down to the object's
@@ -503,10 +512,7 @@ static size_t open_floor_gaps(unsigned char *filled, unsigned char *raw, int w, 
         /* the strip under it, column by column: from the hole's lowest pixel to the mask's */
         int thin = 0, cols = 0;
         for (int x = hx0; x <= hx1; x++) {
-            int hb = -1;
-            for (int y = y1; y >= y0 && hb < 0; y--)
-                if (lab[(size_t)y * w + x] == id)
-                    hb = y;
+            int hb = hole_bottom(lab, w, x, y0, y1, id);
             if (hb < 0)
                 continue;
             int yb = hb;
@@ -521,10 +527,7 @@ static size_t open_floor_gaps(unsigned char *filled, unsigned char *raw, int w, 
             continue;
         *bottom = y1;
         for (int x = hx0; x <= hx1; x++) {
-            int hb = -1;
-            for (int y = y1; y >= y0 && hb < 0; y--)
-                if (lab[(size_t)y * w + x] == id)
-                    hb = y;
+            int hb = hole_bottom(lab, w, x, y0, y1, id);
             if (hb < 0)
                 continue;
             for (int y = hb; y < h && filled[(size_t)y * w + x]; y++) {
