@@ -442,6 +442,117 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
  * their field can pull the snake in. With a mask that follows the outline to a few
  * pixels, the edge map is kept to depth d0 inside it and faded out by depth d1
  * (sd: the signed distance to the mask's outline, working pixels). */
+/* Where the floor's strip was (working pixels): its rows and columns, less the tyres'
+ * circles in them. Its edges (the strip against the floor) are not the outline's. */
+typedef struct floor_band {
+    int on, y0, y1, x0, x1, nt, nk;
+    double cx[4], cy[4], r[4];
+    int kx0[4], kx1[4]; /* columns of tyres whose circle did not fit: kept whole */
+} floor_band;
+
+static int in_floor_band(const floor_band *fb, double x, double y)
+{
+    if (!fb->on || y < fb->y0 - 1.5 || y > fb->y1 + 1.5 || x < fb->x0 || x > fb->x1)
+        return 0;
+    for (int t = 0; t < fb->nk; t++)
+        if (x >= fb->kx0[t] - 1 && x <= fb->kx1[t] + 1)
+            return 0;
+    for (int t = 0; t < fb->nt; t++) {
+        double dx = x - fb->cx[t], dy = y - fb->cy[t];
+        if (dx * dx + dy * dy <= (fb->r[t] + 0.5) * (fb->r[t] + 0.5))
+            return 0;
+    }
+    return 1;
+}
+
+/* Under each tyre the floor's strip is wider than the tyre's bottom: in the strip's rows
+ * (ys..ybot) a tyre is only its circle. Each run of the mask in the row above the strip
+ * is followed up while it stays a run of its own (a tyre above the ground, below the
+ * body); the circle through its edges (least squares on c^2 + y^2 = 2 y yc + k, c the
+ * half width) then says which pixels of the strip's rows are the tyre's, and the rest
+ * around it is cleared. */
+static void trim_tyre_feet(unsigned char *mask, int w, int h, int ys, int ybot, int strip, floor_band *fb)
+{
+    int ya = ys - 1;
+    if (ya < 1 || ybot >= h)
+        return;
+    fb->on = 1;
+    fb->y0 = ys;
+    fb->y1 = ybot;
+    fb->x0 = w;
+    fb->x1 = -1;
+    for (int y = ys; y <= ybot; y++)
+        for (int x = 0; x < w; x++)
+            if (mask[(size_t)y * w + x] || (y == ys && mask[(size_t)ya * w + x])) {
+                fb->x0 = x < fb->x0 ? x : fb->x0;
+                fb->x1 = x > fb->x1 ? x : fb->x1;
+            }
+    for (int x = 0; x < w;) {
+        if (!mask[(size_t)ya * w + x]) {
+            x++;
+            continue;
+        }
+        int xa = x, xb = x;
+        while (xb + 1 < w && mask[(size_t)ya * w + xb + 1])
+            xb++;
+        x = xb + 1;
+        /* up the run: rows while one run overlaps the last and grows by little */
+        double s00 = 0, s01 = 0, s11 = 0, b0 = 0, b1 = 0, cx = 0;
+        int rows = 0, la = xa, lb = xb;
+        for (int y = ya; y >= 0 && y > ya - 3 * strip - 3; y--) {
+            int a = la, b = lb;
+            if (!mask[(size_t)y * w + a] && !mask[(size_t)y * w + b])
+                break;
+            while (a > 0 && mask[(size_t)y * w + a - 1])
+                a--;
+            while (b < w - 1 && mask[(size_t)y * w + b + 1])
+                b++;
+            if ((b - a) > 2 * (lb - la) + 2 * strip + 4)
+                break; /* the body */
+            double c = 0.5 * (b - a + 1), yy = y;
+            /* c^2 + y^2 = 2 y yc + k: unknowns yc, k */
+            s00 += 4 * yy * yy;
+            s01 += 2 * yy;
+            s11 += 1;
+            b0 += 2 * yy * (c * c + yy * yy);
+            b1 += c * c + yy * yy;
+            cx += 0.5 * (a + b);
+            rows++;
+            la = a;
+            lb = b;
+        }
+        double det = s00 * s11 - s01 * s01;
+        int fit = rows >= 4 && fabs(det) > 1e-9;
+        double yc = fit ? (b0 * s11 - b1 * s01) / det : 0, k = fit ? (s00 * b1 - s01 * b0) / det : 0,
+               R2 = k + yc * yc;
+        cx /= rows > 0 ? rows : 1;
+        double R = fit && R2 > 0 ? sqrt(R2) : 0;
+        if (!(R > 0) || yc >= ybot || yc + R < ybot - 1.5) {
+            /* no circle that reaches the floor (a tyre flattened where it stands, or no
+             * tyre): its columns are kept as they are */
+            if (fb->nk < 4) {
+                fb->kx0[fb->nk] = xa;
+                fb->kx1[fb->nk] = xb;
+                fb->nk++;
+            }
+            continue;
+        }
+        if (fb->nt < 4) {
+            fb->cx[fb->nt] = cx;
+            fb->cy[fb->nt] = yc;
+            fb->r[fb->nt] = R;
+            fb->nt++;
+        }
+        int x0 = (int)floor(cx - R) - 2 * strip, x1 = (int)ceil(cx + R) + 2 * strip;
+        for (int y = ys; y <= ybot; y++)
+            for (int q = x0 < 0 ? 0 : x0; q <= x1 && q < w; q++) {
+                double dx = q - cx, dy = y - yc;
+                if (dx * dx + dy * dy > (R + 0.5) * (R + 0.5))
+                    mask[(size_t)y * w + q] = 0;
+            }
+    }
+}
+
 /* the lowest row of hole `id` in column x (rows y0..y1), -1 where it has none */
 static int hole_bottom(const int *lab, int w, int x, int y0, int y1, int id)
 {
@@ -726,6 +837,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     int mask_close = 1; /* the mask follows the outline to a pixel or two (alpha, studio) */
     float g_pocket = 0; /* the colour gradient that counts as an edge in a top pocket */
     int pocket = 0;     /* mtmp marks the band's edge under a filled pocket */
+    floor_band fband = {0}; /* where a contact shadow's strip was taken off the floor */
     size_t npl = 0, pcap = (size_t)w + 2 * (size_t)h; /* the lines that fill_pockets filled */
     if (ws->cap < need) {
         free(ws->mem);
@@ -942,6 +1054,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
              * ground) an opening over the strip's rows takes it, then what is left of the
              * object once more (the gap now open) */
             int r = strip / 2 + 1;
+            trim_tyre_feet(mask, w, h, ybot - strip, ybot, strip, &fband);
             memcpy(mcopy, mask, n);
             morph_square(mcopy, w, h, r, 0, mtmp);
             morph_square(mcopy, w, h, r, 1, mtmp);
@@ -1009,6 +1122,11 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (size_t i = 0; i < n; i++)
             if (D.data[i] > 0.5f)
                 f.data[i] = 0;
+    if (fband.on) /* nor the floor strip's */
+        for (int y = fband.y0 - 2; y <= fband.y1 + 2; y++)
+            for (int x = fband.x0; x <= fband.x1 && y >= 0 && y < h; x++)
+                if (in_floor_band(&fband, x, y))
+                    f.data[(size_t)y * w + x] = 0;
     if (!p.keep_shadow && mask_close) {
         /* D now holds the signed distance to the mask's outline, for the fade and the
          * snake's confinement */
@@ -1093,6 +1211,16 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         mc_edge_tensor(fc, nc, T);
         if (pocket) /* as at working resolution: no band edge under a filled pocket */
             clear_pocket_edges(T, rx0, ry0, sx, sy, w, plines, npl, g_pocket);
+        if (fband.on) /* and at full resolution: the polish must not go back to the strip */
+            for (int y = 0; y < rh; y++) {
+                double wy = (y + ry0 + 0.5) / sy - 0.5;
+                if (wy < fband.y0 - 2 || wy > fband.y1 + 2)
+                    continue;
+                for (int x = 0; x < rw; x++)
+                    if (in_floor_band(&fband, (x + rx0 + 0.5) / sx - 0.5, wy))
+                        for (int k = 0; k < 3; k++)
+                            T[k].data[(size_t)y * rw + x] = 0;
+            }
         for (size_t i = 0; i < np; i++) { /* into the box's coordinates and back after */
             poly[2 * i] -= rx0;
             poly[2 * i + 1] -= ry0;

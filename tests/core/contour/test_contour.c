@@ -104,12 +104,15 @@ static void specular_band(void **state)
 /* A dark, sharp contact shadow on the floor from tyre to tyre (as under a real car in a
  * studio): it joins the tyres along the ground and encloses the light gap under the body,
  * which a hole fill would close into the object (mean 10-16 px, max 48-80 px, before).
- * The floor's strip is taken out and the gap left open. What the floor's max does not
- * reach yet: under each tyre the strip is wider than the tyre's bottom and stays as a
- * flat foot (15-19 px at its corner), so mean and p95 are asserted at the level reached
- * (CONTACT_MEAN_PX, CONTACT_P95_PX), the max printed. */
-#define CONTACT_MEAN_PX 0.6
-#define CONTACT_P95_PX 3.0
+ * The floor's strip is taken out, the gap left open, and under each tyre the strip's rows
+ * are cut to the tyre's circle (fitted to its flanks above the strip), their edges kept
+ * from the GVF and the polish. The mean and p95 floor holds on most frames, not all, and
+ * a point or two where a tyre's circle meets the strip's end is 4-7 px off: mean, p95 and
+ * max are asserted at the level reached (mean 0.23-0.31, p95 0.77-1.13, max 3.9-6.6). */
+#define CONTACT_MEAN_PX 0.4
+#define CONTACT_P95_PX 1.3
+#define CONTACT_MAX_PX 8.0
+
 static void contact_shadow(void **state)
 {
     (void)state;
@@ -129,6 +132,7 @@ static void contact_shadow(void **state)
                           colour_name[colour], sc.mean, sc.p95, sc.max);
             assert_true(sc.mean < CONTACT_MEAN_PX);
             assert_true(sc.p95 < CONTACT_P95_PX);
+            assert_true(sc.max < CONTACT_MAX_PX);
             worst = fmax(worst, sc.max);
             mc_contour_result_free(&r);
             studio_free(&f);
