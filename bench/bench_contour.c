@@ -146,8 +146,7 @@ int main(int argc, char **argv)
         if (!studio_render(&p, &f))
             return 1;
         mc_plane ch[3];
-        for (int k = 0; k < 3; k++)
-            ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+        studio_planes(&f, 1280, 720, ch);
         mc_contour_result r;
         mc_segment_info si;
         double t0 = now();
@@ -169,8 +168,7 @@ int main(int argc, char **argv)
             if (!studio_render(&p, &f))
                 return 1;
             mc_plane ch[3];
-            for (int k = 0; k < 3; k++)
-                ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+            studio_planes(&f, 1280, 720, ch);
             mc_contour_result r;
             if (mc_contour_find(ch, 3, NULL, NULL, NULL, &r))
                 return 1;

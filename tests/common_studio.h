@@ -415,6 +415,13 @@ static inline int studio_render(const studio *p, studio_frame *f)
     return 1;
 }
 
+/* The frame's three planes (R, G, B) as views, for the contour. */
+static inline void studio_planes(const studio_frame *f, int w, int h, mc_plane ch[3])
+{
+    for (int k = 0; k < 3; k++)
+        ch[k] = (mc_plane){w, h, (size_t)w, f->rgb + (size_t)k * w * h};
+}
+
 /* Inside the true silhouette: the body polygon or a tyre disc. */
 static inline int studio_inside_truth(const studio_frame *f, double x, double y)
 {

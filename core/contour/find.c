@@ -437,11 +437,6 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
     }
 }
 
-/* Edges deep inside the object (a hub, a highlight band, a panel line) are not its
- * outline, but near a weak stretch of the outline (a dark tyre on its own shadow)
- * their field can pull the snake in. With a mask that follows the outline to a few
- * pixels, the edge map is kept to depth d0 inside it and faded out by depth d1
- * (sd: the signed distance to the mask's outline, working pixels). */
 /* Where the floor's strip was (working pixels): its rows and columns, less the tyres'
  * circles in them. Its edges (the strip against the floor) are not the outline's. */
 typedef struct floor_band {
@@ -568,8 +563,9 @@ static int hole_bottom(const int *lab, int w, int x, int y0, int y1, int id)
  * lowest tenth, is at least a sixth of its length wide, and has under it (column by
  * column, in four of five columns) a strip of the mask no thicker than a tenth of
  * the object's height, is the floor's: the hole is opened again and the strip under it
- * cleared, in `filled` and in `raw`. Returns the pixels taken out; *strip_px gets the strip's thickness (the
- * thickest column's), *bottom the object's lowest row. scratch: 2 w h ints. */
+ * cleared, in `filled` and in `raw`. Returns the pixels taken out; *strip_px gets the
+ * strip's thickness (the thickest column's), *bottom the object's lowest row.
+ * scratch: 2 w h ints. */
 static size_t open_floor_gaps(unsigned char *filled, unsigned char *raw, int w, int h, int *scratch,
                               int *strip_px, int *bottom)
 {
@@ -655,6 +651,11 @@ static size_t open_floor_gaps(unsigned char *filled, unsigned char *raw, int w, 
     return out;
 }
 
+/* Edges deep inside the object (a hub, a highlight band, a panel line) are not its
+ * outline, but near a weak stretch of the outline (a dark tyre on its own shadow)
+ * their field can pull the snake in. With a mask that follows the outline to a few
+ * pixels, the edge map is kept to depth d0 inside it and faded out by depth d1
+ * (sd: the signed distance to the mask's outline, working pixels). */
 static void fade_interior_edges(mc_plane *f, const float *sd, double d0, double d1)
 {
     for (int y = 0; y < f->h; y++)

@@ -22,8 +22,7 @@ static int frame(int style, int colour, unsigned seed, int scene, studio_frame *
     studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, scene, 0};
     if (!studio_render(&p, f))
         return 0;
-    for (int k = 0; k < 3; k++)
-        ch[k] = (mc_plane){1280, 720, 1280, f->rgb + (size_t)k * 1280 * 720};
+    studio_planes(f, 1280, 720, ch);
     return 1;
 }
 

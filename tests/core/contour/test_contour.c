@@ -56,8 +56,7 @@ static studio_score run_frame(int style, int colour, unsigned seed, int shadow, 
     if (!*ok)
         return sc;
     mc_plane ch[3];
-    for (int k = 0; k < 3; k++)
-        ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+    studio_planes(&f, 1280, 720, ch);
     mc_contour_result r;
     mc_status st = mc_contour_find(ch, 3, NULL, NULL, NULL, &r);
     if (st) {
@@ -123,8 +122,7 @@ static void contact_shadow(void **state)
             studio_frame f;
             assert_true(studio_render(&p, &f));
             mc_plane ch[3];
-            for (int k = 0; k < 3; k++)
-                ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+            studio_planes(&f, 1280, 720, ch);
             mc_contour_result r;
             assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
             studio_score sc = studio_compare(&f, r.xy, r.count);
@@ -256,8 +254,7 @@ static void antenna(void **state)
             for (int k = 0; k < 3; k++)
                 f.rgb[(size_t)k * 1280 * 720 + (size_t)y * 1280 + x] = 0.12f;
     mc_plane ch[3];
-    for (int k = 0; k < 3; k++)
-        ch[k] = (mc_plane){1280, 720, 1280, f.rgb + (size_t)k * 1280 * 720};
+    studio_planes(&f, 1280, 720, ch);
     mc_contour_params cp;
     memset(&cp, 0, sizeof cp);
     for (int pass = 0; pass < 2; pass++) {
