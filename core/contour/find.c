@@ -344,6 +344,14 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
             prev = a;
         }
     }
+    /* a line between two peaks that agree, where the gradient reaches g_min near
+     * them too, is one of theirs (the faint outline's peak there ran into the band's) */
+    for (int x = 1; x + 1 < w; x++)
+        if (ypk[x] < 0 && ypk[x - 1] >= 0 && ypk[x + 1] >= 0 && abs(ypk[x + 1] - ypk[x - 1]) <= 2 && ycr[x] >= 0) {
+            int ym = (ypk[x - 1] + ypk[x + 1]) / 2;
+            if (abs(ycr[x] - ym) <= 2 && ytop[x] - ym >= 3)
+                ypk[x] = ym;
+        }
     size_t added = 0;
     for (int x = 0; x < w;) {
         if (ypk[x] < 0 || ytop[x] - ypk[x] < 3) {
@@ -767,6 +775,179 @@ static size_t cut_loops(double *xy, size_t n, size_t span)
             m++;
             i = cut; /* goes on from the far segment's end point */
         }
+    }
+    return m;
+}
+
+/* Bridges notches: where the outline meets a highlight band at the backdrop's own
+ * brightness there is no edge for a few pixels, and the contour dips in to the band's
+ * edge and comes back out. Such a dip is short (at most span points), goes 1.5 px or
+ * more inside the curve that carries on from its flanks (a cubic Hermite from the
+ * straight run before it to the one after, tangent to both), and lies nowhere more
+ * than 0.5 px outside that curve; the flanks turn towards the object or not at all (a
+ * concave corner, such as a windscreen's foot, is the outline's own). The dip's
+ * points give way to the curve's, about spacing apart. Points marked in keep (may be
+ * NULL) are never bridged. *pxy (capacity *cap points) may be reallocated; returns
+ * the new count. */
+static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
+{
+    const int F = 6, S = (int)(24 / spacing + 0.5), E = 5, M = 32;
+    double *xy = *pxy;
+    if (n < (size_t)(4 * (S + 2 * E + F)))
+        return n;
+    double A = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = (i + 1) % n;
+        A += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    const double sg = A > 0 ? 1 : -1;
+    unsigned char *dent = malloc(n);
+    double *rot = malloc(2 * n * sizeof *rot), *out = malloc(2 * (n + 64) * sizeof *out);
+    if (!dent || !rot || !out) {
+        free(dent); free(rot); free(out);
+        return n;
+    }
+#define PX(k) xy[2 * (((k) % (long)n + (long)n) % (long)n)]
+#define PY(k) xy[2 * (((k) % (long)n + (long)n) % (long)n) + 1]
+    for (long k = 0; k < (long)n; k++) {
+        double ax = PX(k - F), ay = PY(k - F), bx = PX(k + F) - ax, by = PY(k + F) - ay, l = hypot(bx, by);
+        dent[k] = l > 0 && sg * (bx * (PY(k) - ay) - by * (PX(k) - ax)) / l > 0.7 ? 1 : 0;
+        if (keep && keep[k])
+            dent[k] = 2;
+    }
+    /* a start with no dent near it: the walk below need not wrap */
+    long r = -1, R = S + 2 * E + F;
+    for (long k = 0, run = 0; k < 2 * (long)n && r < 0; k++) {
+        run = dent[k % (long)n] == 1 ? 0 : run + 1;
+        if (run > 2 * R)
+            r = (k - R) % (long)n;
+    }
+    if (r < 0) {
+        free(dent); free(rot); free(out);
+        return n;
+    }
+    for (long k = 0; k < (long)n; k++) {
+        rot[2 * k] = PX(k + r);
+        rot[2 * k + 1] = PY(k + r);
+    }
+    for (long k = 0; k < (long)n; k++)
+        out[k] = dent[(k + r) % (long)n]; /* out as scratch for the rotated marks */
+    for (long k = 0; k < (long)n; k++)
+        dent[k] = (unsigned char)out[k];
+#undef PX
+#undef PY
+    const double *P = rot;
+    size_t m = 0, ocap = n + 64, mlast = 0, bridged = 0; /* out[mlast] is rot's point qlast; those after it follow one to one */
+    long k = 0, qlast = 0;
+    while (k < (long)n && m + 2 < ocap) {
+        if (dent[k] != 1 || k < R || k > (long)n - R) {
+            out[2 * m] = P[2 * k];
+            out[2 * m + 1] = P[2 * k + 1];
+            m++;
+            k++;
+            continue;
+        }
+        long g0 = k, g1 = k;
+        for (long q = k + 1; q < (long)n - R && q - g1 <= S / 2 && q - g0 <= S; q++)
+            if (dent[q] == 1)
+                g1 = q;
+        double best = 0;
+        long bi = -1, bj = -1;
+        double bT[4] = {0, 0, 0, 0};
+        for (long i = g0 - 1; i >= g0 - E && i >= qlast; i--)
+            for (long j = g1 + 1; j - i <= S && j < (long)n - F; j++) {
+                double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
+                double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
+                double fx = P[2 * (j + F)] - jx, fy = P[2 * (j + F) + 1] - jy, fl = hypot(fx, fy);
+                double L = hypot(jx - ix, jy - iy);
+                if (bl <= 0 || fl <= 0 || L <= 0)
+                    continue;
+                bx /= bl; by /= bl; fx /= fl; fy /= fl;
+                int straight = 1;
+                for (long q = 1; q < F && straight; q++) {
+                    double db = fabs(bx * (P[2 * (i - q) + 1] - iy) - by * (P[2 * (i - q)] - ix));
+                    double df = fabs(fx * (P[2 * (j + q) + 1] - jy) - fy * (P[2 * (j + q)] - jx));
+                    straight = db < 0.6 && df < 0.6;
+                }
+                for (long q = i; q <= j && straight; q++)
+                    straight = dent[q] != 2;
+                if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
+                    continue;
+                double hx[33], hy[33], tx[33], ty[33];
+                for (int s = 0; s <= M; s++) {
+                    double u = (double)s / M, u2 = u * u, u3 = u2 * u;
+                    double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+                    double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
+                    hx[s] = h00 * ix + h10 * L * bx + h01 * jx + h11 * L * fx;
+                    hy[s] = h00 * iy + h10 * L * by + h01 * jy + h11 * L * fy;
+                    tx[s] = d00 * ix + d10 * L * bx + d01 * jx + d11 * L * fx;
+                    ty[s] = d00 * iy + d10 * L * by + d01 * jy + d11 * L * fy;
+                }
+                double depth = 0, outside = 0;
+                for (long q = i + 1; q < j; q++) {
+                    double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
+                    int sb = 0;
+                    for (int s = 0; s <= M; s++) {
+                        double d = hypot(qx - hx[s], qy - hy[s]);
+                        if (d < dmin) {
+                            dmin = d;
+                            sb = s;
+                        }
+                    }
+                    double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
+                    if (side > 0)
+                        depth = fmax(depth, dmin);
+                    else
+                        outside = fmax(outside, dmin);
+                }
+                if (outside <= 0.5 && depth >= 1.5 && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
+                    best = depth;
+                    bi = i;
+                    bj = j;
+                    bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
+                }
+            }
+        if (bi < 0) { /* no notch here: on past the group */
+            for (; k <= g1 && m + 2 < ocap; k++, m++) {
+                out[2 * m] = P[2 * k];
+                out[2 * m + 1] = P[2 * k + 1];
+            }
+            continue;
+        }
+        m = mlast + (size_t)(bi - qlast) + 1; /* back to bi, which stays */
+        double ix = P[2 * bi], iy = P[2 * bi + 1], jx = P[2 * bj], jy = P[2 * bj + 1], len = 0, px = ix, py = iy;
+        for (int s = 1; s <= 4 * M; s++) {
+            double u = (double)s / (4 * M), u2 = u * u, u3 = u2 * u;
+            double x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
+            double y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+            len += hypot(x - px, y - py);
+            px = x;
+            py = y;
+        }
+        int ns = (int)(len / spacing + 0.5);
+        for (int s = 1; s < ns && m + 2 < ocap; s++) {
+            double u = (double)s / ns, u2 = u * u, u3 = u2 * u; /* near enough uniform in length */
+            out[2 * m] = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
+            out[2 * m + 1] = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+            m++;
+        }
+        k = qlast = bj;
+        mlast = m;
+        bridged++;
+    }
+    free(dent);
+    free(rot);
+    if (!bridged || m + 2 >= ocap) { /* none, or out of room: the contour as it was */
+        free(out);
+        return n;
+    }
+    if (m + 8 > *cap) {
+        free(*pxy);
+        *pxy = out;
+        *cap = ocap;
+    } else {
+        memcpy(*pxy, out, 2 * m * sizeof *out);
+        free(out);
     }
     return m;
 }
@@ -1239,6 +1420,18 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
         nr = cut_loops(res, nr, 40);
+        {
+            /* no notch is bridged at the floor's strip: a tyre's foot meets it there */
+            unsigned char *keep = NULL;
+            if (fband.on && (keep = malloc(nr)))
+                for (size_t i = 0; i < nr; i++) {
+                    double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
+                    keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
+                }
+            size_t rcap = nr + 8;
+            nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep);
+            free(keep);
+        }
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;
             res[2 * i + 1] += ry0;

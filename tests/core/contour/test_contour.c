@@ -3,11 +3,13 @@
  * percentile < 1 px, max < 3 px) on clay, grey and dark bodies of four styles for
  * several seeds, and on leaves (a green blade, plan view), without and with a soft
  * shadow under the body and a specular band across it. With both, a grey body whose
- * band meets its outline at the backdrop's own brightness meets the mean and 95th
- * percentile; its max is asserted at the level reached, GREY_BAND_MAX_PX, not at the
- * floor: where the faint outline runs into the band's edge, on 3 of the 24 frames of
- * grey_band_seeds a few points still land 3.7-4.5 px off (recorded in the issue note,
- * not hidden here). Every
+ * band meets its outline at the backdrop's own brightness meets the whole floor on the
+ * 24 frames of grey_band_seeds and on the soft_shadow ones, but not for every seed: on
+ * 40 more (seeds 300-309) the mean and 95th percentile hold and the max is asserted at
+ * the level reached, GREY_BAND_MAX_PX, with how many meet the 3 px floor. Where the
+ * band runs along a deck or a hood just under the outline, over a long stretch, the
+ * outline is too faint to find at working resolution and the contour keeps to the
+ * band's edge, up to 10 px inside (recorded in the issue note, not hidden here). Every
  * contour is a simple polygon (no knot). A thin antenna is in the contour unless a
  * minimum width cuts it off. Bad frames: blank, noise only, an object
  * touching the border, a cut-out with alpha. */
@@ -19,9 +21,11 @@
 
 #include "../../common_studio.h"
 
-/* the grey body's band where it meets the outline: the level reached (15 px before
- * the pocket fill, 4.5 now over 24 frames), above the 3 px floor */
-#define GREY_BAND_MAX_PX 5.0
+/* the grey body's band where it runs along the outline: the level reached on seeds
+ * 300-309 (10.3 px over seeds 300-329), above the 3 px floor; and how many of those 40
+ * frames meet the floor at least */
+#define GREY_BAND_MAX_PX 11.0
+#define GREY_BAND_MET 36
 
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
@@ -141,10 +145,11 @@ static void contact_shadow(void **state)
 static void grey_band_seeds(void **state)
 {
     (void)state;
-    /* the open case over more seeds (six seeds per style beyond the soft_shadow test's two):
-     * mean and p95 at the floor, the max at the level reached; how many frames meet the
-     * 3 px floor is printed */
-    int met = 0, all = 0;
+    /* the open case over more seeds: six per style beyond the soft_shadow test's two, at
+     * the floor (a dip to the band's edge where there is no outline to find is bridged
+     * from the flanks, and a pocket's faint outline is filled in where its peak runs
+     * into the band's); then ten fresh seeds per style, mean and p95 at the floor, the
+     * max at the level reached, and how many meet the 3 px floor */
     double worst = 0;
     for (int style = 0; style < 4; style++)
         for (unsigned seed = 2; seed < 8; seed++) {
@@ -153,12 +158,27 @@ static void grey_band_seeds(void **state)
             assert_true(ok);
             assert_true(sc.mean < 0.5);
             assert_true(sc.p95 < 1.0);
+            assert_true(sc.max < 3.0);
+            worst = sc.max > worst ? sc.max : worst;
+        }
+    print_message("grey body with a band: 24 of 24 frames under the 3 px floor, worst max %.2f px\n", worst);
+    int met = 0, all = 0;
+    worst = 0;
+    for (int style = 0; style < 4; style++)
+        for (unsigned seed = 300; seed < 310; seed++) {
+            int ok;
+            studio_score sc = run_frame(style, 1, seed, 1, 1, &ok);
+            assert_true(ok);
+            assert_true(sc.mean < 0.5);
+            assert_true(sc.p95 < 1.0);
             assert_true(sc.max < GREY_BAND_MAX_PX);
             met += sc.max < 3.0;
             all++;
             worst = sc.max > worst ? sc.max : worst;
         }
-    print_message("grey body with a band: %d of %d frames under the 3 px floor, worst max %.2f px\n", met, all, worst);
+    print_message("grey body with a band, seeds 300-309: %d of %d frames under the 3 px floor, worst max %.2f px\n",
+                  met, all, worst);
+    assert_true(met >= GREY_BAND_MET);
 }
 
 static void clean_frames_meet_the_floor(void **state)
@@ -218,10 +238,7 @@ static void soft_shadow(void **state)
                 assert_true(ok);
                 assert_true(sc.mean < 0.5);
                 assert_true(sc.p95 < 1.0);
-                if (colour != 1)
-                    assert_true(sc.max < 3.0);
-                else /* the level reached, not the floor (see the header) */
-                    assert_true(sc.max < GREY_BAND_MAX_PX);
+                assert_true(sc.max < 3.0);
             }
         }
     /* a grey body in its shadow, no band */
