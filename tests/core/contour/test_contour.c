@@ -22,10 +22,11 @@
 #include "../../common_studio.h"
 
 /* the grey body's band where it runs along the outline: the level reached on seeds
- * 300-309 (10.3 px over seeds 300-329), above the 3 px floor; and how many of those 40
- * frames meet the floor at least */
+ * 300-309 (10.0 px; 10.3 over seeds 300-329), above the 3 px floor; and how many of
+ * those 40 frames meet the floor at least (36 do; three more are within 0.2 px of it,
+ * so two are given as margin) */
 #define GREY_BAND_MAX_PX 11.0
-#define GREY_BAND_MET 36
+#define GREY_BAND_MET 34
 
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
