@@ -779,6 +779,170 @@ static size_t cut_loops(double *xy, size_t n, size_t span)
     return m;
 }
 
+/* Under each tyre that stands in a contact shadow's strip, the tyre's outline and the
+ * strip are alike (both dark): the contour there follows the strip's rows, cut to a
+ * circle fitted at working resolution, and meets the tyre's flanks with a jog. The
+ * tyre's own outline above the strip says where it goes: a circle is fitted (least
+ * squares, Kasa) to the contour's points on the tyre's lower flanks (those within 8 %
+ * of the working circle's radius of it, up to where the contour leaves the tyre), and the stretch in
+ * the strip's rows gives way to that circle's arc, where 10 points or more on either
+ * flank gave it (or 30 on one), it agrees with the working one (centre and radius to a
+ * quarter of its radius; 15 % from one flank) and fits its flanks to 0.7 px; the
+ * flanks are taken again within 2 px of the first fit, and fitted once more.
+ * fb is in working pixels, the contour in the box at rx0, ry0 (sx, sy input px per
+ * working px). Returns the new count; *pxy (capacity *cap points) may be reallocated. */
+static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_band *fb, int rx0, int ry0, double sx,
+                             double sy, double spacing)
+{
+    if (!fb->on || n < 64)
+        return n;
+    for (int t = 0; t < fb->nt; t++) {
+        double *xy = *pxy;
+        const double cxf = (fb->cx[t] + 0.5) * sx - 0.5 - rx0, cyf = (fb->cy[t] + 0.5) * sy - 0.5 - ry0,
+                     Rf = fb->r[t] * 0.5 * (sx + sy), yb = (fb->y0 + 0.5) * sy - 0.5 - ry0 - 2;
+#define IN_BAND(k) (xy[2 * (k)] >= cxf - Rf - 4 && xy[2 * (k)] <= cxf + Rf + 4 && xy[2 * (k) + 1] >= yb)
+        long low = -1;
+        for (size_t k = 0; k < n; k++)
+            if (IN_BAND(k) && (low < 0 || xy[2 * k + 1] > xy[2 * low + 1]))
+                low = (long)k;
+        if (low < 0)
+            continue;
+        /* the stretch in the strip's rows around the lowest point, gaps of 3 allowed */
+        long i0 = low, i1 = low, N = (long)n;
+        for (long gap = 0, k = low - 1; k > low - N / 4 && gap <= 3; k--) {
+            long q = (k % N + N) % N;
+            if (IN_BAND(q)) {
+                i0 = k;
+                gap = 0;
+            } else
+                gap++;
+        }
+        for (long gap = 0, k = low + 1; k < low + N / 4 && gap <= 3; k++) {
+            long q = k % N;
+            if (IN_BAND(q)) {
+                i1 = k;
+                gap = 0;
+            } else
+                gap++;
+        }
+#undef IN_BAND
+        /* the flanks: up to 60 points on either side, below the tyre's centre and across
+         * its radius, near the working circle; then once more near the first fit */
+        double rcx = cxf, rcy = cyf, rR = Rf, tol = 0.15 * Rf + 2, cx = 0, cy = 0, R = 0;
+        int nf[2] = {0, 0}, ok = 0;
+        long c0[2] = {1, 1}, g0[2] = {1, 1}; /* each flank's first point (a jog where the strip was cut is passed over) */
+        for (int pass = 0; pass < 2; pass++) {
+            double S[3][3] = {{0}}, B[3] = {0}, fx, fy, fR;
+            nf[0] = nf[1] = 0;
+            for (int side = 0; side < 2; side++)
+                for (long c = 1; c <= 60 + c0[side]; c++) {
+                    long k = side ? i1 + c : i0 - c, q = (k % N + N) % N, qn = ((k + (side ? 1 : -1)) % N + N) % N;
+                    double x = xy[2 * q], y = xy[2 * q + 1];
+                    double tx = xy[2 * qn] - x, ty = xy[2 * qn + 1] - y, tl = hypot(tx, ty), rl = hypot(x - rcx, y - rcy);
+                    if (y < rcy || y >= yb || fabs(rl - rR) > tol ||
+                        (tl > 0 && rl > 0 && fabs(tx * (x - rcx) + ty * (y - rcy)) > 0.3 * tl * rl)) {
+                        if (!nf[side] && c < 12 && y >= rcy)
+                            continue;
+                        break; /* above the centre, or off the tyre (the body, a bumper: not across the radius) */
+                    }
+                    if (!nf[side])
+                        c0[side] = c;
+                    double r[3] = {x, y, 1}, z = -(x * x + y * y);
+                    for (int u = 0; u < 3; u++) {
+                        for (int v = 0; v < 3; v++)
+                            S[u][v] += r[u] * r[v];
+                        B[u] += r[u] * z;
+                    }
+                    nf[side]++;
+                }
+            if ((nf[0] < 10 || nf[1] < 10) && nf[0] + nf[1] < 30)
+                break;
+            /* 3 x 3 by Cramer's rule */
+            double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
+                         S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) + S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
+            if (fabs(det) < 1e-12)
+                break;
+            double sol[3];
+            for (int c = 0; c < 3; c++) {
+                double M[3][3];
+                for (int u = 0; u < 3; u++)
+                    for (int v = 0; v < 3; v++)
+                        M[u][v] = v == c ? B[u] : S[u][v];
+                sol[c] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                          M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+                         det;
+            }
+            fx = -0.5 * sol[0];
+            fy = -0.5 * sol[1];
+            double R2 = fx * fx + fy * fy - sol[2];
+            if (!(R2 > 0))
+                break;
+            fR = sqrt(R2);
+            /* one flank short (the body meets the tyre low there): the circle must agree more closely */
+            const double agree = nf[0] < 10 || nf[1] < 10 ? 0.15 : 0.25;
+            if (fabs(fR - Rf) > agree * Rf || hypot(fx - cxf, fy - cyf) > agree * Rf || fy + fR < yb)
+                break;
+            double rms = 0;
+            for (int side = 0; side < 2; side++)
+                for (long c = c0[side]; c < c0[side] + nf[side]; c++) {
+                    long k = side ? i1 + c : i0 - c, q = (k % N + N) % N;
+                    double e = hypot(xy[2 * q] - fx, xy[2 * q + 1] - fy) - fR;
+                    rms += e * e;
+                }
+            if (sqrt(rms / (nf[0] + nf[1])) > 0.7)
+                break;
+            ok = 1; /* this pass's fit stands; a second that fails leaves the first */
+            rcx = cx = fx;
+            rcy = cy = fy;
+            rR = R = fR;
+            g0[0] = c0[0];
+            g0[1] = c0[1];
+            tol = 2;
+        }
+        if (!ok)
+            continue;
+        i0 -= g0[0] - 1;
+        i1 += g0[1] - 1;
+        /* the arc from the point before the stretch to the one after, through the bottom */
+        long qa = ((i0 - 1) % N + N) % N, qb = (i1 + 1) % N;
+        double a0 = atan2(xy[2 * qa + 1] - cy, xy[2 * qa] - cx), a1 = atan2(xy[2 * qb + 1] - cy, xy[2 * qb] - cx);
+        double sweep = a1 - a0;
+        const double pi = 3.14159265358979323846;
+        while (sweep <= -pi)
+            sweep += 2 * pi;
+        while (sweep > pi)
+            sweep -= 2 * pi;
+        double mid = a0 + 0.5 * sweep; /* through the bottom (pi / 2, y down), or the other way round */
+        if (cos(mid - pi / 2) < 0)
+            sweep = sweep > 0 ? sweep - 2 * pi : sweep + 2 * pi;
+        int ns = (int)(fabs(sweep) * R / spacing + 0.5);
+        long drop = i1 - i0 + 1;
+        size_t m = n - (size_t)drop + (size_t)(ns > 1 ? ns - 1 : 0);
+        double *o = malloc(2 * (m + 8) * sizeof *o);
+        if (!o || drop >= N / 2)
+            return free(o), n;
+        size_t w = 0;
+        /* from qb on round to qa, then the arc */
+        for (long c = 0; c < N - drop; c++) {
+            long q = (qb + c) % N;
+            o[2 * w] = xy[2 * q];
+            o[2 * w + 1] = xy[2 * q + 1];
+            w++;
+        }
+        for (int s = 1; s < ns; s++) {
+            double a = a0 + sweep * s / ns;
+            o[2 * w] = cx + R * cos(a);
+            o[2 * w + 1] = cy + R * sin(a);
+            w++;
+        }
+        free(*pxy);
+        *pxy = o;
+        *cap = m + 8;
+        n = w;
+    }
+    return n;
+}
+
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
  * brightness there is no edge for a few pixels, and the contour dips in to the band's
  * edge and comes back out. Such a dip is short (at most span points), goes 1.5 px or
@@ -1420,6 +1584,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
         nr = cut_loops(res, nr, 40);
+        if (fband.on) {
+            size_t rcap = nr + 8;
+            nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
+        }
         {
             /* no notch is bridged at the floor's strip: a tyre's foot meets it there */
             unsigned char *keep = NULL;
