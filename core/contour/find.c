@@ -779,6 +779,12 @@ static size_t cut_loops(double *xy, size_t n, size_t span)
     return m;
 }
 
+static double det3(double M[3][3])
+{
+    return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+}
+
 /* Under each tyre that stands in a contact shadow's strip, the tyre's outline and the
  * strip are alike (both dark): the contour there follows the strip's rows, cut to a
  * circle fitted at working resolution, and meets the tyre's flanks with a jog. The
@@ -836,9 +842,11 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
             nf[0] = nf[1] = 0;
             for (int side = 0; side < 2; side++)
                 for (long c = 1; c <= 60 + c0[side]; c++) {
-                    long k = side ? i1 + c : i0 - c, q = (k % N + N) % N, qn = ((k + (side ? 1 : -1)) % N + N) % N;
+                    long k = side ? i1 + c : i0 - c, q = (k % N + N) % N, qn = ((k + 2) % N + N) % N,
+                         qp = ((k - 2) % N + N) % N;
                     double x = xy[2 * q], y = xy[2 * q + 1];
-                    double tx = xy[2 * qn] - x, ty = xy[2 * qn + 1] - y, tl = hypot(tx, ty), rl = hypot(x - rcx, y - rcy);
+                    double tx = xy[2 * qn] - xy[2 * qp], ty = xy[2 * qn + 1] - xy[2 * qp + 1], tl = hypot(tx, ty),
+                           rl = hypot(x - rcx, y - rcy);
                     if (y < rcy || y >= yb || fabs(rl - rR) > tol ||
                         (tl > 0 && rl > 0 && fabs(tx * (x - rcx) + ty * (y - rcy)) > 0.3 * tl * rl)) {
                         if (!nf[side] && c < 12 && y >= rcy)
@@ -858,8 +866,7 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
             if ((nf[0] < 10 || nf[1] < 10) && nf[0] + nf[1] < 30)
                 break;
             /* 3 x 3 by Cramer's rule */
-            double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
-                         S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) + S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
+            double det = det3(S);
             if (fabs(det) < 1e-12)
                 break;
             double sol[3];
@@ -868,9 +875,7 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
                 for (int u = 0; u < 3; u++)
                     for (int v = 0; v < 3; v++)
                         M[u][v] = v == c ? B[u] : S[u][v];
-                sol[c] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-                          M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
-                         det;
+                sol[c] = det3(M) / det;
             }
             fx = -0.5 * sol[0];
             fy = -0.5 * sol[1];

@@ -111,24 +111,17 @@ static void specular_band(void **state)
  * The floor's strip is taken out, the gap left open, and under each tyre the strip's rows
  * are cut to the tyre's circle (fitted to its flanks above the strip), their edges kept
  * from the GVF and the polish; at full resolution the tyre's foot in the strip is the arc
- * of a circle fitted to the contour on its lower flanks (a point or two where the strip's
- * end met the tyre were 4-7 px off before). The 12 frames here meet the whole floor; on 24
- * more (seeds 420-443) the mean and p95 hold and the max is asserted at the level
- * reached, with how many meet 3 px: where a tyre's flanks above the strip are too short
- * for a fit (the body low over them, a dark patch of the shadow at its foot), its foot
- * still ends with a jog, 5-6.2 px off. */
-#define CONTACT_MAX_PX 7.0
-#define CONTACT_MET 19 /* of 24: 21 do, two given as margin */
-
+ * of a circle fitted to the contour on its lower flanks (before it, a point or two where
+ * the strip's end met the tyre were 4-7 px off). The whole floor holds on 36 frames
+ * (seeds 400-411 and 420-443). */
 static void contact_shadow(void **state)
 {
     (void)state;
     double worst = 0;
-    int met = 0, all = 0;
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 3; k++)
         for (int style = 0; style < 4; style++)
             for (int colour = 0; colour < 3; colour++) {
-                unsigned seed = k ? 420u + 24u * (unsigned)(k - 1) + (unsigned)(3 * style + colour)
+                unsigned seed = k ? 420u + 12u * (unsigned)(k - 1) + (unsigned)(3 * style + colour)
                                   : 400u + (unsigned)(3 * style + colour);
                 studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, 1};
                 studio_frame f;
@@ -142,23 +135,12 @@ static void contact_shadow(void **state)
                               style_name[style], colour_name[colour], seed, sc.mean, sc.p95, sc.max);
                 assert_true(sc.mean < 0.5);
                 assert_true(sc.p95 < 1.0);
-                if (!k)
-                    assert_true(sc.max < 3.0);
-                else {
-                    assert_true(sc.max < CONTACT_MAX_PX);
-                    met += sc.max < 3.0;
-                    all++;
-                    worst = fmax(worst, sc.max);
-                }
+                assert_true(sc.max < 3.0);
+                worst = fmax(worst, sc.max);
                 mc_contour_result_free(&r);
                 studio_free(&f);
             }
-        if (k == 2) {
-            print_message("contact shadow, seeds 420-443: %d of %d frames under the 3 px floor, worst max %.2f px\n",
-                          met, all, worst);
-            assert_true(met >= CONTACT_MET);
-        }
-    }
+    print_message("contact shadow: 36 frames, worst max %.2f px\n", worst);
 }
 
 static void grey_band_seeds(void **state)
