@@ -1121,6 +1121,31 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
     return m;
 }
 
+/* Drops excursions: a few points (6 at most) that the polish carried off the outline,
+ * reached by a jump of more than 3 px from the point before them and left by another
+ * back to within 3 px of it, go (a contour about a pixel apart has no such jumps).
+ * Returns the new count. */
+static size_t drop_excursions(double *xy, size_t n)
+{
+    if (n < 32)
+        return n;
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        xy[2 * m] = xy[2 * i];
+        xy[2 * m + 1] = xy[2 * i + 1];
+        m++;
+        if (i + 2 >= n || hypot(xy[2 * (i + 1)] - xy[2 * i], xy[2 * (i + 1) + 1] - xy[2 * i + 1]) <= 3)
+            continue;
+        for (size_t j = i + 2; j <= i + 7 && j < n; j++)
+            if (hypot(xy[2 * j] - xy[2 * (j - 1)], xy[2 * j + 1] - xy[2 * (j - 1) + 1]) > 3 &&
+                hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]) <= 3) {
+                i = j - 1; /* on from j */
+                break;
+            }
+    }
+    return m;
+}
+
 void mc_contour_workspace_free(mc_contour_workspace *ws)
 {
     if (!ws)
@@ -1589,6 +1614,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
         nr = cut_loops(res, nr, 40);
+        nr = drop_excursions(res, nr);
         if (fband.on) {
             size_t rcap = nr + 8;
             nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
