@@ -789,9 +789,10 @@ static double det3(double M[3][3])
  * strip are alike (both dark): the contour there follows the strip's rows, cut to a
  * circle fitted at working resolution, and meets the tyre's flanks with a jog. The
  * tyre's own outline above the strip says where it goes: a circle is fitted (least
- * squares, Kasa) to the contour's points on the tyre's lower flanks (those within 8 %
- * of the working circle's radius of it, up to where the contour leaves the tyre), and the stretch in
- * the strip's rows gives way to that circle's arc, where 10 points or more on either
+ * squares, Kasa) to the contour's points on the tyre's lower flanks (below its centre,
+ * running across its radius, within 15 % of the working circle's radius of that circle,
+ * up to where the contour leaves the tyre), and the stretch in the strip's rows gives
+ * way to that circle's arc, where 10 points or more on either
  * flank gave it (or 30 on one), it agrees with the working one (centre and radius to a
  * quarter of its radius; 15 % from one flank) and fits its flanks to 0.7 px; the
  * flanks are taken again within 2 px of the first fit, and fitted once more.
@@ -1608,17 +1609,16 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             st = MC_ERR_NOMEM;
             goto done;
         }
-        mc_polygon_resample(poly, np, p.spacing_px, res, nr + 8, &nr);
+        size_t rcap = nr + 8; /* res's room, in points: the steps below may reallocate it */
+        mc_polygon_resample(poly, np, p.spacing_px, res, rcap, &nr);
         /* passes of shrinking reach: points can walk into a corner the snake rounded */
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
         nr = cut_loops(res, nr, 40);
         nr = drop_excursions(res, nr);
-        if (fband.on) {
-            size_t rcap = nr + 8;
+        if (fband.on)
             nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
-        }
         {
             /* no notch is bridged at the floor's strip: a tyre's foot meets it there */
             unsigned char *keep = NULL;
@@ -1627,7 +1627,6 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                     double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
                     keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
                 }
-            size_t rcap = nr + 8;
             nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep);
             free(keep);
         }
