@@ -221,6 +221,7 @@ typedef struct pocket_line {
     int dir, i;  /* the side (as fill_pockets) and the column or row there */
     int y0, y1;  /* the new edge and the end of the marks, working px into the object */
     int ymark;   /* where the marks begin */
+    int chroma;  /* the new edge was found by its chroma (or next to such a line) */
 } pocket_line;
 
 /* index of (x along the side, y into the object) for fill_pockets' side dir */
@@ -229,18 +230,133 @@ static inline size_t pocket_idx(int dir, int W, int x, int y)
     return dir == 0 ? (size_t)y * W + x : dir == 1 ? (size_t)x * W + y : (size_t)x * W + (W - 1 - y);
 }
 
-/* the colour structure tensor (gxx, gyy, gxy) at (x, y) in fill_pockets' frame */
-static void pocket_tensor(const mc_plane *wc, int nc, int dir, int x, int y, float t[3])
+/* the colour structure tensor (gxx, gyy, gxy) at (x, y) in fill_pockets' frame; with
+ * chroma, of the chroma only: each channel's gradient less the channels' mean one, so
+ * a change of brightness alone (a highlight band's edge, a shadow) has none */
+static void pocket_tensor(const mc_plane *wc, int nc, int dir, int x, int y, float t[3], int chroma)
 {
     const int W = wc[0].w;
-    t[0] = t[1] = t[2] = 0;
+    float gx[4], gy[4], mx = 0, my = 0;
     for (int c = 0; c < nc; c++) {
         const float *d = wc[c].data; /* stride W */
-        float gx = 0.5f * (d[pocket_idx(dir, W, x + 1, y)] - d[pocket_idx(dir, W, x - 1, y)]);
-        float gy = 0.5f * (d[pocket_idx(dir, W, x, y + 1)] - d[pocket_idx(dir, W, x, y - 1)]);
-        t[0] += gx * gx;
-        t[1] += gy * gy;
-        t[2] += gx * gy;
+        gx[c] = 0.5f * (d[pocket_idx(dir, W, x + 1, y)] - d[pocket_idx(dir, W, x - 1, y)]);
+        gy[c] = 0.5f * (d[pocket_idx(dir, W, x, y + 1)] - d[pocket_idx(dir, W, x, y - 1)]);
+        mx += gx[c] / nc;
+        my += gy[c] / nc;
+    }
+    if (!chroma)
+        mx = my = 0;
+    t[0] = t[1] = t[2] = 0;
+    for (int c = 0; c < nc; c++) {
+        t[0] += (gx[c] - mx) * (gx[c] - mx);
+        t[1] += (gy[c] - my) * (gy[c] - my);
+        t[2] += (gx[c] - mx) * (gy[c] - my);
+    }
+}
+
+/* the least chroma (against the backdrop) that a sliver must show: 4/255 */
+static const double SLIVER_CHROMA = 0.015;
+
+/* A grey body's sliver under a band as bright as the backdrop still has the body's
+ * tint: between the chroma edge at row y and the mask's top (column x, rows into the
+ * object), the chroma of the residual against the backdrop model wb is half the body's
+ * just inside the mask or more, points the same way (cosine 0.8 or more) and is
+ * SLIVER_CHROMA or more. A dark body's blurred edge or a JPEG fringe outside a
+ * clay body fails it. */
+static int chroma_sliver(const mc_plane *wc, const mc_plane *wb, int nc, int dir, int x, int y, int ytop, int h)
+{
+    const int W = wc[0].w;
+    double sv[4] = {0}, bv[4] = {0}, sm = 0, bm = 0;
+    int ns = 0, nb = 0;
+    for (int yy = y + 1; yy < ytop; yy++, ns++)
+        for (int c = 0; c < nc; c++)
+            sv[c] += wc[c].data[pocket_idx(dir, W, x, yy)] - wb[c].data[pocket_idx(dir, W, x, yy)];
+    for (int yy = ytop + 1; yy <= ytop + 3 && yy < h; yy++, nb++)
+        for (int c = 0; c < nc; c++)
+            bv[c] += wc[c].data[pocket_idx(dir, W, x, yy)] - wb[c].data[pocket_idx(dir, W, x, yy)];
+    if (!ns || !nb)
+        return 0;
+    for (int c = 0; c < nc; c++) {
+        sv[c] /= ns;
+        bv[c] /= nb;
+        sm += sv[c] / nc;
+        bm += bv[c] / nc;
+    }
+    double ss = 0, bb = 0, sb = 0;
+    for (int c = 0; c < nc; c++) {
+        ss += (sv[c] - sm) * (sv[c] - sm);
+        bb += (bv[c] - bm) * (bv[c] - bm);
+        sb += (sv[c] - sm) * (bv[c] - bm);
+    }
+    return ss >= 0.25 * bb && sb >= 0.8 * sqrt(ss * bb) && sqrt(ss) >= SLIVER_CHROMA;
+}
+
+/* Where the chroma marks a sliver: the first sharp peak of the chroma gradient (at
+ * g_c or more; 2 px outward across it, under a quarter of it) marching in from row y0
+ * of column x, 3 px or more outside the mask's top, with chroma_sliver's colour under
+ * it. Returns its row, or -1. */
+static int chroma_edge(const mc_plane *wc, const mc_plane *wb, int nc, int dir, int x, int y0, int ytop, int w, int h,
+                       float g_c)
+{
+    float prev = 0;
+    for (int y = y0; y < ytop - 1 && y < h - 2; y++) {
+        float t[3], tn[3];
+        pocket_tensor(wc, nc, dir, x, y, t, 1);
+        pocket_tensor(wc, nc, dir, x, y + 1, tn, 1);
+        float a = t[0] + t[1], b = tn[0] + tn[1];
+        if (a >= g_c * g_c && a >= prev && a >= b) {
+            if (y < 3 || y >= h - 3 || x < 3 || x >= w - 3 || ytop - y < 3)
+                return -1;
+            double th = 0.5 * atan2(2.0 * t[2], (double)t[0] - t[1]), cx = cos(th), cy = sin(th);
+            if (cy > 0 || (cy == 0 && cx > 0)) {
+                cx = -cx;
+                cy = -cy;
+            }
+            float to[3];
+            pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to, 1);
+            return to[0] + to[1] <= 0.25f * a && chroma_sliver(wc, wb, nc, dir, x, y, ytop, h) ? y : -1;
+        }
+        prev = a;
+    }
+    return -1;
+}
+
+/* The chroma edges' columns (cc[x] set) as runs: gaps of up to 3 columns beside one,
+ * between peaks that agree to 2 px, are joined (and count as chroma); in a run of
+ * peaks shorter than 8 columns, or with fewer than 5 chroma columns, the chroma
+ * columns are dropped: a few stray ones at a luminance run's end move the snake more
+ * than they mend. */
+static void chroma_runs(int *ypk, unsigned char *cc, const int *ytop, int w)
+{
+    for (int x = 1; x + 1 < w; x++)
+        if (ypk[x] < 0 && ypk[x - 1] >= 0) {
+            int e = x;
+            while (e < w && ypk[e] < 0 && e - x < 3)
+                e++;
+            if (e < w && ypk[e] >= 0 && (cc[e] || cc[x - 1]) && abs(ypk[e] - ypk[x - 1]) <= 2)
+                for (int k = x; k < e; k++) {
+                    int yi = (int)lround(ypk[x - 1] + (double)(k - x + 1) / (e - x + 1) * (ypk[e] - ypk[x - 1]));
+                    if (ytop[k] - yi >= 3) {
+                        ypk[k] = yi;
+                        cc[k] = 1;
+                    }
+                }
+        }
+    for (int x = 0; x < w;) {
+        if (ypk[x] < 0) {
+            x++;
+            continue;
+        }
+        int e = x + 1, nch = cc[x];
+        while (e < w && ypk[e] >= 0 && abs(ypk[e] - ypk[e - 1]) <= 2)
+            nch += cc[e++];
+        if (nch && (e - x < 8 || nch < 5))
+            for (int k = x; k < e; k++)
+                if (cc[k]) {
+                    cc[k] = 0;
+                    ypk[k] = -1;
+                }
+        x = e;
     }
 }
 
@@ -260,11 +376,16 @@ static void pocket_tensor(const mc_plane *wc, int nc, int dir, int x, int y, flo
  * zeroed by the caller) marks what lies 3 px or more inside a new edge (1 in those side
  * lines), the band's edge included, so the snake and the polish do not go back to it;
  * each filled line is listed in lines (room for cap). The sides stop at row u_end.
- * ytop, ypk, ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles. Returns the
- * pixels added. */
-static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, float g_min, int dir, int u_end, int *ytop,
-                           int *ypk, int *ycr, double *hull, unsigned char *filled, pocket_line *lines, size_t cap,
-                           size_t *nlines)
+ * From the top (dir 0), with g_c > 0 (three channels), a line whose march finds no
+ * such peak may find the outline by its chroma instead (chroma_edge against the
+ * backdrop model wb, then chroma_runs): a grey body's sliver under a band as bright
+ * as the backdrop keeps the body's tint where its brightness is the backdrop's, and
+ * the band's edge has none, so the faint outline does not run into it there.
+ * ytop, ypk, ycr: max(w, h) ints each; hull: 2 * max(w, h) doubles; cc: max(w, h)
+ * bytes. Returns the pixels added. */
+static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, const mc_plane *wb, int nc, float g_min,
+                           float g_c, int dir, int u_end, int *ytop, int *ypk, int *ycr, double *hull,
+                           unsigned char *cc, unsigned char *filled, pocket_line *lines, size_t cap, size_t *nlines)
 {
     const int W = wc[0].w, H = wc[0].h;
     /* x runs along the side, y into the object: the top (dir 0), the left (1), the right (2) */
@@ -302,6 +423,7 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
     int k = 0;
     for (int x = 0; x < w; x++) {
         ypk[x] = ycr[x] = -1;
+        cc[x] = 0;
         if (ytop[x] < 0 || x < 1 || x >= w - 1)
             continue;
         while (k + 1 < nh && hull[2 * (k + 1)] < x)
@@ -319,8 +441,8 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
         int y0 = (int)floor(yh) - 6 > 1 ? (int)floor(yh) - 6 : 1;
         for (int y = y0; y < ytop[x] - 1 && y < h - 2; y++) {
             float t[3], tn[3];
-            pocket_tensor(wc, nc, dir, x, y, t);
-            pocket_tensor(wc, nc, dir, x, y + 1, tn);
+            pocket_tensor(wc, nc, dir, x, y, t, 0);
+            pocket_tensor(wc, nc, dir, x, y + 1, tn, 0);
             float a = t[0] + t[1], b = tn[0] + tn[1];
             if (a >= g2 && ycr[x] < 0)
                 ycr[x] = y;
@@ -335,7 +457,7 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
                         cy = -cy;
                     }
                     float to[3];
-                    pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to);
+                    pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to, 0);
                     if (to[0] + to[1] <= 0.25f * a)
                         ypk[x] = y;
                 }
@@ -343,7 +465,11 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
             }
             prev = a;
         }
+        if (ypk[x] < 0 && g_c > 0 && dir == 0 && (ypk[x] = chroma_edge(wc, wb, nc, dir, x, y0, ytop[x], w, h, g_c)) >= 0)
+            cc[x] = 1;
     }
+    if (g_c > 0 && dir == 0)
+        chroma_runs(ypk, cc, ytop, w);
     /* a line between two peaks that agree, where the gradient reaches g_min near
      * them too, is one of theirs (the faint outline's peak there ran into the band's) */
     for (int x = 1; x + 1 < w; x++)
@@ -386,8 +512,9 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
             int ym = y1 + (i >= s0 && i < e0 ? 3 : 1), ye = ytop[i] + 2 < h ? ytop[i] + 2 : h - 1;
             for (int y = ym; y <= ye; y++)
                 filled[IDX(i, y)] = 1;
+            int chr = cc[i] || (i > 0 && cc[i - 1]) || (i + 1 < w && cc[i + 1]);
             if (*nlines < cap)
-                lines[(*nlines)++] = (pocket_line){dir, i, y1, ye, ym};
+                lines[(*nlines)++] = (pocket_line){dir, i, y1, ye, ym, chr};
         }
         x = e;
     }
@@ -400,15 +527,20 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, int nc, floa
  * past the first sharp peak of the gradient (Txx + Tyy at g_min or more, under half of
  * it 2 px before) to the end of the marks, the structure tensor T (over the box at
  * rx0, ry0) is cleared, so the polish finds the faint outline and not the band's edge
- * a few pixels in. A line without such a peak is cleared from its marks on. */
+ * a few pixels in. A line without such a peak is cleared from its marks on. A chroma
+ * line (from the top) looks for the peak on the chroma gradient of the smoothed
+ * channels fc (at g_c or more) instead, and sets snap (rw floats, box rows; NAN
+ * elsewhere) in its columns: where the chroma residual against the backdrop just
+ * above the march first reaches half the sliver's (its largest from 2 px outside the
+ * working edge to 4 px inside), if the sliver's is SLIVER_CHROMA or more. */
 static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double sy, int ww, const pocket_line *L,
-                               size_t nl, float g_min)
+                               size_t nl, float g_min, const mc_plane *fc, int nc, float g_c, float *snap)
 {
     const int rw = T[0].w, rh = T[0].h, Wf = (int)lround(ww * sx);
     const float g2 = g_min * g_min;
     enum { NM = 256 };
     size_t at[NM];
-    float v[NM];
+    float v[NM], cv[NM];
     for (size_t k = 0; k < nl; k++) {
         const pocket_line *pl = &L[k];
         double sa = pl->dir ? sy : sx, sm = pl->dir ? sx : sy; /* across the lines, along the march */
@@ -430,11 +562,54 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
                 }
                 at[n] = (size_t)Y * rw + X;
                 v[n] = T[0].data[at[n]] + T[1].data[at[n]];
+                if (pl->chroma && X > 0 && Y > 0 && X + 1 < rw && Y + 1 < rh) {
+                    float gx[4], gy[4], mx = 0, my = 0, acc = 0;
+                    for (int c = 0; c < nc; c++) {
+                        const float *d = fc[c].data + at[n];
+                        gx[c] = 0.5f * (d[1] - d[-1]);
+                        gy[c] = 0.5f * (d[rw] - d[-rw]);
+                        mx += gx[c] / nc;
+                        my += gy[c] / nc;
+                    }
+                    for (int c = 0; c < nc; c++)
+                        acc += (gx[c] - mx) * (gx[c] - mx) + (gy[c] - my) * (gy[c] - my);
+                    v[n] = acc;
+                }
                 n++;
             }
+            if (pl->chroma && pl->dir == 0 && n > 6) {
+                /* the chroma residual against the first two (the backdrop above) */
+                float ch[NM][4], ref[4] = {0}, S = 0;
+                double yc = (pl->y0 + 0.5) * sm - 0.5;
+                for (int t = 0; t < n; t++) {
+                    float mu = 0;
+                    for (int c = 0; c < nc; c++)
+                        mu += fc[c].data[at[t]] / nc;
+                    for (int c = 0; c < nc; c++)
+                        ch[t][c] = fc[c].data[at[t]] - mu;
+                }
+                for (int c = 0; c < nc; c++)
+                    ref[c] = 0.5f * (ch[0][c] + ch[1][c]);
+                for (int t = 0; t < n; t++) {
+                    float a2 = 0;
+                    for (int c = 0; c < nc; c++)
+                        a2 += (ch[t][c] - ref[c]) * (ch[t][c] - ref[c]);
+                    cv[t] = sqrtf(a2);
+                    if (first + t >= yc - 2 && first + t <= yc + 4)
+                        S = fmaxf(S, cv[t]);
+                }
+                int X = a - rx0;
+                if (S >= SLIVER_CHROMA && X >= 0 && X < rw)
+                    for (int t = 2; t < n; t++)
+                        if (cv[t] >= 0.5f * S) {
+                            snap[X] = (float)(first + t - 1 + (0.5f * S - cv[t - 1]) / (cv[t] - cv[t - 1] + 1e-12f) - ry0);
+                            break;
+                        }
+            }
             int from = mk - first; /* no peak: from the marks on */
+            const float gp2 = pl->chroma ? g_c * g_c : g2;
             for (int t = 2; t + 1 < n; t++)
-                if (v[t] >= g2 && v[t] >= v[t - 1] && v[t] >= v[t + 1] && v[t - 2] <= 0.5f * v[t]) {
+                if (v[t] >= gp2 && v[t] >= v[t - 1] && v[t] >= v[t + 1] && v[t - 2] <= 0.5f * v[t]) {
                     from = t + 3;
                     break;
                 }
@@ -741,6 +916,39 @@ static void signed_distance(const unsigned char *mask, int w, int h, int *dist, 
 /* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
  * points on (a knot the snake or the polish tied, a pixel or two across), the points
  * between go and the crossing takes their place. Returns the new count. */
+/* The polished contour onto the chroma edges that clear_pocket_edges found (snap:
+ * one row per box column, NAN where none): gaps of up to 8 columns between two that
+ * agree (to half the gap plus 1 px) are bridged by a line; a point in such a column
+ * that lies from 1 px outside the edge to 12 px inside it (the band's edge under a
+ * sliver) is moved onto it. Points that land within 0.3 px of the one before are
+ * dropped. Returns the new count. */
+static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
+{
+    for (int X = 1; X < rw; X++)
+        if (snap[X] != snap[X] && snap[X - 1] == snap[X - 1]) {
+            int e = X;
+            while (e < rw && snap[e] != snap[e] && e - X < 8)
+                e++;
+            if (e < rw && snap[e] == snap[e] && fabsf(snap[e] - snap[X - 1]) <= 0.5f * (e - X + 1) + 1)
+                for (int k = X; k < e; k++)
+                    snap[k] = snap[X - 1] + (snap[e] - snap[X - 1]) * (float)(k - X + 1) / (float)(e - X + 1);
+            X = e;
+        }
+    for (size_t i = 0; i < n; i++) {
+        int X = (int)lround(xy[2 * i]);
+        if (X >= 0 && X < rw && snap[X] == snap[X] && xy[2 * i + 1] > snap[X] - 1 && xy[2 * i + 1] < snap[X] + 12)
+            xy[2 * i + 1] = snap[X];
+    }
+    size_t o = 0;
+    for (size_t i = 0; i < n; i++)
+        if (!o || hypot(xy[2 * i] - xy[2 * (o - 1)], xy[2 * i + 1] - xy[2 * (o - 1) + 1]) >= 0.3) {
+            xy[2 * o] = xy[2 * i];
+            xy[2 * o + 1] = xy[2 * i + 1];
+            o++;
+        }
+    return o;
+}
+
 static size_t cut_loops(double *xy, size_t n, size_t span)
 {
     if (n < 16)
@@ -1208,11 +1416,12 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     size_t need = 64 * 13 + sizeof(float) * n * (size_t)(2 * nc + 5) + 3 * n + sizeof(int) * 2 * n +
                   sizeof(float) * mc_gvf_scratch_size(w, h) + sizeof(float) * 3 * N + sizeof(float) * N * (size_t)nc +
                   sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w) +
-                  sizeof(pocket_line) * ((size_t)w + 2 * (size_t)h);
+                  sizeof(pocket_line) * ((size_t)w + 2 * (size_t)h) + sizeof(float) * (size_t)W + (size_t)(w + h);
     double *poly = NULL, *res = NULL;
     int smoothed = 0;   /* the working channels carry their Gaussian already */
     int mask_close = 1; /* the mask follows the outline to a pixel or two (alpha, studio) */
     float g_pocket = 0; /* the colour gradient that counts as an edge in a top pocket */
+    float g_chroma = 0; /* and its chroma gradient, for a grey body's sliver (0: none) */
     int pocket = 0;     /* mtmp marks the band's edge under a filled pocket */
     floor_band fband = {0}; /* where a contact shadow's strip was taken off the floor */
     size_t npl = 0, pcap = (size_t)w + 2 * (size_t)h; /* the lines that fill_pockets filled */
@@ -1235,6 +1444,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     float *accw = carve(&wp, sizeof(float) * N * (size_t)nc);
     float *rowtab = carve(&wp, sizeof(float) * (size_t)nc * (2 * (size_t)h + (size_t)w)); /* backdrop model */
     pocket_line *plines = carve(&wp, sizeof(pocket_line) * pcap);
+    float *snapy = carve(&wp, sizeof(float) * (size_t)W);          /* clear_pocket_edges' chroma snap */
+    unsigned char *pcc = carve(&wp, (size_t)(w > h ? w : h)); /* fill_pockets' chroma columns */
     mc_plane wc[4], wb[4], f = {w, h, (size_t)w, buf + 2 * nc * n}, D = {w, h, (size_t)w, buf + (2 * nc + 1) * n},
                             U = {w, h, (size_t)w, buf + (2 * nc + 2) * n}, V = {w, h, (size_t)w, buf + (2 * nc + 3) * n};
     float *scratch = buf + (2 * nc + 4) * n;
@@ -1375,23 +1586,31 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
         smoothed = 1;
-        {
-            /* the backdrop's gradient level: the median over the border, smoothed */
+        for (int chroma = 0; chroma < (nc >= 3 ? 2 : 1); chroma++) {
+            /* the backdrop's gradient level: the median over the border, smoothed; then
+             * its chroma gradient's (each channel's less their mean), for a sliver's
+             * chroma edge */
             size_t m = 0;
             for (int y = 1; y < h - 1; y++)
                 for (int x = 1; x < w - 1; x++)
                     if (x < bw || y < mh || x >= w - bw || y >= h - mh) {
-                        float a = 0;
+                        float gx[4], gy[4], mx = 0, my = 0, a = 0;
                         for (int c = 0; c < nc; c++) {
                             const float *d = wc[c].data;
-                            float gx = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
-                            float gy = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
-                            a += gx * gx + gy * gy;
+                            gx[c] = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
+                            gy[c] = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
+                            mx += chroma ? gx[c] / nc : 0;
+                            my += chroma ? gy[c] / nc : 0;
                         }
+                        for (int c = 0; c < nc; c++)
+                            a += (gx[c] - mx) * (gx[c] - mx) + (gy[c] - my) * (gy[c] - my);
                         scratch[m++] = sqrtf(a);
                     }
             float gmed = m ? select_kth(scratch, m, m / 2) : 0;
-            g_pocket = 8 * gmed > 0.01f ? 8 * gmed : 0.01f;
+            if (chroma)
+                g_chroma = 8 * gmed > 0.004f ? 8 * gmed : 0.004f;
+            else
+                g_pocket = 8 * gmed > 0.01f ? 8 * gmed : 0.01f;
         }
         /* a backdrop that the model fits to a few percent (a studio's, not a rock wall
          * or a street) gives a mask that follows the outline closely */
@@ -1467,7 +1686,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             }
         int u_end = r0 < 0 ? 0 : r0 + (r1 - r0) / 2;
         for (int dir = 0; dir < 3; dir++)
-            add += fill_pockets(mask, wc, nc, g_pocket, dir, u_end, yt, ypk, ycr, hb, mtmp, plines, pcap, &npl);
+            add += fill_pockets(mask, wc, wb, nc, g_pocket, g_chroma, dir, u_end, yt, ypk, ycr, hb, pcc, mtmp, plines,
+                                pcap, &npl);
         pocket = add > 0;
         area += add;
     }
@@ -1587,7 +1807,11 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         mc_plane T[3] = {E, {rw, rh, (size_t)rw, cs}, {rw, rh, (size_t)rw, cs + RN}};
         mc_edge_tensor(fc, nc, T);
         if (pocket) /* as at working resolution: no band edge under a filled pocket */
-            clear_pocket_edges(T, rx0, ry0, sx, sy, w, plines, npl, g_pocket);
+        {
+            for (int X = 0; X < rw; X++)
+                snapy[X] = NAN;
+            clear_pocket_edges(T, rx0, ry0, sx, sy, w, plines, npl, g_pocket, fc, nc, g_chroma, snapy);
+        }
         if (fband.on) /* and at full resolution: the polish must not go back to the strip */
             for (int y = 0; y < rh; y++) {
                 double wy = (y + ry0 + 0.5) / sy - 0.5;
@@ -1615,6 +1839,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
+        if (pocket)
+            nr = snap_to_chroma(res, nr, snapy, rw);
         nr = cut_loops(res, nr, 40);
         nr = drop_excursions(res, nr);
         if (fband.on)

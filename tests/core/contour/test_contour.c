@@ -6,10 +6,11 @@
  * band meets its outline at the backdrop's own brightness meets the whole floor on the
  * 24 frames of grey_band_seeds and on the soft_shadow ones, but not for every seed: on
  * 40 more (seeds 300-309) the mean and 95th percentile hold and the max is asserted at
- * the level reached, GREY_BAND_MAX_PX, with how many meet the 3 px floor. Where the
- * band runs along a deck or a hood just under the outline, over a long stretch, the
- * outline is too faint to find at working resolution and the contour keeps to the
- * band's edge, up to 10 px inside (recorded in the issue note, not hidden here). Every
+ * the level reached, GREY_BAND_MAX_PX, with how many meet the 3 px floor. The sliver
+ * that the band takes out of the mask along a deck or a hood is found by its chroma
+ * (the body's tint, where its brightness is the backdrop's); where the body has
+ * almost none there (under 4/255), the contour keeps to the band's edge, up to 10 px
+ * inside over seeds 300-329 (recorded in the issue note, not hidden here). Every
  * contour is a simple polygon (no knot). A thin antenna is in the contour unless a
  * minimum width cuts it off. Bad frames: blank, noise only, an object
  * touching the border, a cut-out with alpha. */
@@ -22,11 +23,11 @@
 #include "../../common_studio.h"
 
 /* the grey body's band where it runs along the outline: the level reached on seeds
- * 300-309 (10.0 px; 10.3 over seeds 300-329), above the 3 px floor; and how many of
- * those 40 frames meet the floor at least (36 do; three more are within 0.2 px of it,
- * so two are given as margin) */
-#define GREY_BAND_MAX_PX 11.0
-#define GREY_BAND_MET 34
+ * 300-309 (3.14 px, a coupe's tail; 10.3 over seeds 300-329, where the sliver has no
+ * chroma), above the 3 px floor; and how many of those 40 frames meet the floor at
+ * least (39 do; one is given as margin) */
+#define GREY_BAND_MAX_PX 3.5
+#define GREY_BAND_MET 38
 
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
