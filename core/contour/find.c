@@ -1330,10 +1330,11 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
     return m;
 }
 
-/* Drops excursions: a few points (6 at most) that the polish carried off the outline,
+/* Drops excursions: a few points (10 at most) that the polish carried off the outline,
  * reached by a jump of more than 3 px from the point before them and left by another
- * back to within 3 px of it, go (a contour about a pixel apart has no such jumps).
- * Returns the new count. */
+ * back to within 3 px of it, or within as many px as points are dropped (the outline
+ * runs on about a pixel a point meanwhile), go (a contour about a pixel apart has no
+ * such jumps). Returns the new count. */
 static size_t drop_excursions(double *xy, size_t n)
 {
     if (n < 32)
@@ -1345,9 +1346,9 @@ static size_t drop_excursions(double *xy, size_t n)
         m++;
         if (i + 2 >= n || hypot(xy[2 * (i + 1)] - xy[2 * i], xy[2 * (i + 1) + 1] - xy[2 * i + 1]) <= 3)
             continue;
-        for (size_t j = i + 2; j <= i + 7 && j < n; j++)
+        for (size_t j = i + 2; j <= i + 11 && j < n; j++)
             if (hypot(xy[2 * j] - xy[2 * (j - 1)], xy[2 * j + 1] - xy[2 * (j - 1) + 1]) > 3 &&
-                hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]) <= 3) {
+                hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]) <= fmax(3, (double)(j - i))) {
                 i = j - 1; /* on from j */
                 break;
             }
