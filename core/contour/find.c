@@ -527,7 +527,10 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, const mc_pla
  * past the first sharp peak of the gradient (Txx + Tyy at g_min or more, under half of
  * it 2 px before) to the end of the marks, the structure tensor T (over the box at
  * rx0, ry0) is cleared, so the polish finds the faint outline and not the band's edge
- * a few pixels in. A line without such a peak is cleared from its marks on. A chroma
+ * a few pixels in. A line without such a peak is cleared from its marks on. From the
+ * top, a steep edge there (the gradient across x more than twice that along y) stays:
+ * the band's edge runs along the car, and a column near a tail or a nose crosses the
+ * outline itself at a slant. A chroma
  * line (from the top) looks for the peak on the chroma gradient of the smoothed
  * channels fc (at g_c or more) instead, and sets snap (rw floats, box rows; NAN
  * elsewhere) in its columns: where the chroma residual against the backdrop just
@@ -613,9 +616,12 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
                     from = t + 3;
                     break;
                 }
-            for (int t = from < 0 ? 0 : from; t < n; t++)
+            for (int t = from < 0 ? 0 : from; t < n; t++) {
+                if (pl->dir == 0 && T[0].data[at[t]] > 2 * T[1].data[at[t]])
+                    continue; /* a steep edge (within 35 degrees of upright): a tail's outline, not the band's */
                 for (int c = 0; c < 3; c++)
                     T[c].data[at[t]] = 0;
+            }
         }
     }
 }

@@ -4,10 +4,9 @@
  * several seeds, and on leaves (a green blade, plan view), without and with a soft
  * shadow under the body and a specular band across it. With both, a grey body whose
  * band meets its outline at the backdrop's own brightness meets the whole floor on the
- * 24 frames of grey_band_seeds and on the soft_shadow ones, but not for every seed: on
- * 40 more (seeds 300-309) the mean and 95th percentile hold and the max is asserted at
- * the level reached, GREY_BAND_MAX_PX, with how many meet the 3 px floor. The sliver
- * that the band takes out of the mask along a deck or a hood is found by its chroma
+ * 24 frames of grey_band_seeds, on the soft_shadow ones and on 40 more (seeds 300-309,
+ * GREY_BAND_MAX_PX, GREY_BAND_MET), but not yet for every seed. The sliver that the
+ * band takes out of the mask along a deck or a hood is found by its chroma
  * (the body's tint, where its brightness is the backdrop's); where the body has
  * almost none there (under 4/255), the contour keeps to the band's edge, up to 10 px
  * inside over seeds 300-329 (recorded in the issue note, not hidden here). Every
@@ -22,12 +21,12 @@
 
 #include "../../common_studio.h"
 
-/* the grey body's band where it runs along the outline: the level reached on seeds
- * 300-309 (3.14 px, a coupe's tail; 10.3 over seeds 300-329, where the sliver has no
- * chroma), above the 3 px floor; and how many of those 40 frames meet the floor at
- * least (39 do; one is given as margin) */
-#define GREY_BAND_MAX_PX 3.5
-#define GREY_BAND_MET 38
+/* the grey body's band where it runs along the outline, seeds 300-309: every frame
+ * meets the 3 px floor now (worst 2.27 px); over seeds 300-329, seed 310's sedan and
+ * coupe do not (10.3 and 9.1 px: their sliver has neither the body's brightness nor
+ * its tint) */
+#define GREY_BAND_MAX_PX 3.0
+#define GREY_BAND_MET 40
 
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 static const char *const colour_name[3] = {"clay", "grey", "dark"};
