@@ -254,6 +254,36 @@ static void pocket_tensor(const mc_plane *wc, int nc, int dir, int x, int y, flo
     }
 }
 
+/* Sum over the channels of the squared gradient (gx, gy per channel); with chroma,
+ * of each channel's less the channels' mean: the structure tensor's trace */
+static float grad_trace(const float *gx, const float *gy, int nc, int chroma)
+{
+    float mx = 0, my = 0, a = 0;
+    for (int c = 0; c < nc; c++) {
+        mx += chroma ? gx[c] / nc : 0;
+        my += chroma ? gy[c] / nc : 0;
+    }
+    for (int c = 0; c < nc; c++)
+        a += (gx[c] - mx) * (gx[c] - mx) + (gy[c] - my) * (gy[c] - my);
+    return a;
+}
+
+/* A sharp edge at (x, y) of fill_pockets' frame, not a soft shadow's: 2 px out from
+ * it across the edge (the structure tensor t's direction, whatever the march's), the
+ * gradient (of the chroma only, with chroma) is under half the peak's (its square
+ * under a quarter of the peak's, a) */
+static int sharp_peak(const mc_plane *wc, int nc, int dir, int x, int y, const float t[3], float a, int chroma)
+{
+    double th = 0.5 * atan2(2.0 * t[2], (double)t[0] - t[1]), cx = cos(th), cy = sin(th);
+    if (cy > 0 || (cy == 0 && cx > 0)) { /* outward: towards the march's start */
+        cx = -cx;
+        cy = -cy;
+    }
+    float to[3];
+    pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to, chroma);
+    return to[0] + to[1] <= 0.25f * a;
+}
+
 /* the least chroma (against the backdrop) that a sliver must show: 4/255 */
 static const double SLIVER_CHROMA = 0.015;
 
@@ -292,7 +322,7 @@ static int chroma_sliver(const mc_plane *wc, const mc_plane *wb, int nc, int dir
 }
 
 /* Where the chroma marks a sliver: the first sharp peak of the chroma gradient (at
- * g_c or more; 2 px outward across it, under a quarter of it) marching in from row y0
+ * g_c or more, sharp_peak's test) marching in from row y0
  * of column x, 3 px or more outside the mask's top, with chroma_sliver's colour under
  * it. Returns its row, or -1. */
 static int chroma_edge(const mc_plane *wc, const mc_plane *wb, int nc, int dir, int x, int y0, int ytop, int w, int h,
@@ -307,14 +337,7 @@ static int chroma_edge(const mc_plane *wc, const mc_plane *wb, int nc, int dir, 
         if (a >= g_c * g_c && a >= prev && a >= b) {
             if (y < 3 || y >= h - 3 || x < 3 || x >= w - 3 || ytop - y < 3)
                 return -1;
-            double th = 0.5 * atan2(2.0 * t[2], (double)t[0] - t[1]), cx = cos(th), cy = sin(th);
-            if (cy > 0 || (cy == 0 && cx > 0)) {
-                cx = -cx;
-                cy = -cy;
-            }
-            float to[3];
-            pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to, 1);
-            return to[0] + to[1] <= 0.25f * a && chroma_sliver(wc, wb, nc, dir, x, y, ytop, h) ? y : -1;
+            return sharp_peak(wc, nc, dir, x, y, t, a, 1) && chroma_sliver(wc, wb, nc, dir, x, y, ytop, h) ? y : -1;
         }
         prev = a;
     }
@@ -447,20 +470,8 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, const mc_pla
             if (a >= g2 && ycr[x] < 0)
                 ycr[x] = y;
             if (a >= g2 && a >= prev && a >= b) {
-                /* a sharp edge, not a soft shadow's: 2 px out from it across the edge
-                 * (the structure tensor's direction, whatever the march's), the
-                 * gradient is under half the peak's */
-                if (in_pocket && y >= 3 && y < h - 3 && x >= 3 && x < w - 3) {
-                    double th = 0.5 * atan2(2.0 * t[2], (double)t[0] - t[1]), cx = cos(th), cy = sin(th);
-                    if (cy > 0 || (cy == 0 && cx > 0)) { /* outward: towards the march's start */
-                        cx = -cx;
-                        cy = -cy;
-                    }
-                    float to[3];
-                    pocket_tensor(wc, nc, dir, x + (int)lround(2 * cx), y + (int)lround(2 * cy), to, 0);
-                    if (to[0] + to[1] <= 0.25f * a)
-                        ypk[x] = y;
-                }
+                if (in_pocket && y >= 3 && y < h - 3 && x >= 3 && x < w - 3 && sharp_peak(wc, nc, dir, x, y, t, a, 0))
+                    ypk[x] = y;
                 break;
             }
             prev = a;
@@ -530,12 +541,12 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, const mc_pla
  * a few pixels in. A line without such a peak is cleared from its marks on. From the
  * top, a steep edge there (the gradient across x more than twice that along y) stays:
  * the band's edge runs along the car, and a column near a tail or a nose crosses the
- * outline itself at a slant. A chroma
- * line (from the top) looks for the peak on the chroma gradient of the smoothed
- * channels fc (at g_c or more) instead, and sets snap (rw floats, box rows; NAN
- * elsewhere) in its columns: where the chroma residual against the backdrop just
- * above the march first reaches half the sliver's (its largest from 2 px outside the
- * working edge to 4 px inside), if the sliver's is SLIVER_CHROMA or more. */
+ * outline itself at a slant. A chroma line (from the top) looks for the peak on the
+ * chroma gradient of the smoothed channels fc (at g_c or more) instead, and sets snap
+ * (rw floats, box rows; NAN elsewhere) in its columns: where the chroma residual
+ * against the backdrop just above the march first reaches half the sliver's (its
+ * largest from 2 px outside the working edge to 4 px inside), if the sliver's is
+ * SLIVER_CHROMA or more. */
 static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double sy, int ww, const pocket_line *L,
                                size_t nl, float g_min, const mc_plane *fc, int nc, float g_c, float *snap)
 {
@@ -544,6 +555,8 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
     enum { NM = 256 };
     size_t at[NM];
     float v[NM], cv[NM];
+    for (int X = 0; X < rw; X++)
+        snap[X] = NAN;
     for (size_t k = 0; k < nl; k++) {
         const pocket_line *pl = &L[k];
         double sa = pl->dir ? sy : sx, sm = pl->dir ? sx : sy; /* across the lines, along the march */
@@ -566,17 +579,13 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
                 at[n] = (size_t)Y * rw + X;
                 v[n] = T[0].data[at[n]] + T[1].data[at[n]];
                 if (pl->chroma && X > 0 && Y > 0 && X + 1 < rw && Y + 1 < rh) {
-                    float gx[4], gy[4], mx = 0, my = 0, acc = 0;
+                    float gx[4], gy[4];
                     for (int c = 0; c < nc; c++) {
                         const float *d = fc[c].data + at[n];
                         gx[c] = 0.5f * (d[1] - d[-1]);
                         gy[c] = 0.5f * (d[rw] - d[-rw]);
-                        mx += gx[c] / nc;
-                        my += gy[c] / nc;
                     }
-                    for (int c = 0; c < nc; c++)
-                        acc += (gx[c] - mx) * (gx[c] - mx) + (gy[c] - my) * (gy[c] - my);
-                    v[n] = acc;
+                    v[n] = grad_trace(gx, gy, nc, 1);
                 }
                 n++;
             }
@@ -919,9 +928,6 @@ static void signed_distance(const unsigned char *mask, int w, int h, int *dist, 
         }
 }
 
-/* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
- * points on (a knot the snake or the polish tied, a pixel or two across), the points
- * between go and the crossing takes their place. Returns the new count. */
 /* The polished contour onto the chroma edges that clear_pocket_edges found (snap:
  * one row per box column, NAN where none): gaps of up to 8 columns between two that
  * agree (to half the gap plus 1 px) are bridged by a line; a point in such a column
@@ -955,6 +961,9 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
     return o;
 }
 
+/* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
+ * points on (a knot the snake or the polish tied, a pixel or two across), the points
+ * between go and the crossing takes their place. Returns the new count. */
 static size_t cut_loops(double *xy, size_t n, size_t span)
 {
     if (n < 16)
@@ -1601,17 +1610,13 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             for (int y = 1; y < h - 1; y++)
                 for (int x = 1; x < w - 1; x++)
                     if (x < bw || y < mh || x >= w - bw || y >= h - mh) {
-                        float gx[4], gy[4], mx = 0, my = 0, a = 0;
+                        float gx[4], gy[4];
                         for (int c = 0; c < nc; c++) {
                             const float *d = wc[c].data;
                             gx[c] = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
                             gy[c] = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
-                            mx += chroma ? gx[c] / nc : 0;
-                            my += chroma ? gy[c] / nc : 0;
                         }
-                        for (int c = 0; c < nc; c++)
-                            a += (gx[c] - mx) * (gx[c] - mx) + (gy[c] - my) * (gy[c] - my);
-                        scratch[m++] = sqrtf(a);
+                        scratch[m++] = sqrtf(grad_trace(gx, gy, nc, chroma));
                     }
             float gmed = m ? select_kth(scratch, m, m / 2) : 0;
             if (chroma)
@@ -1814,11 +1819,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         mc_plane T[3] = {E, {rw, rh, (size_t)rw, cs}, {rw, rh, (size_t)rw, cs + RN}};
         mc_edge_tensor(fc, nc, T);
         if (pocket) /* as at working resolution: no band edge under a filled pocket */
-        {
-            for (int X = 0; X < rw; X++)
-                snapy[X] = NAN;
             clear_pocket_edges(T, rx0, ry0, sx, sy, w, plines, npl, g_pocket, fc, nc, g_chroma, snapy);
-        }
         if (fband.on) /* and at full resolution: the polish must not go back to the strip */
             for (int y = 0; y < rh; y++) {
                 double wy = (y + ry0 + 0.5) / sy - 0.5;
