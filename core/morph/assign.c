@@ -58,6 +58,20 @@ static double sample(const double *sig, const double *cum, size_t n, double P, d
 /* unit tangent at arc position s: the chord from s - d to s + d */
 static void tangent(const double *uv, const double *cum, size_t n, double P, double s, double d, double *t);
 
+/* the turn (degrees, positive left) of a polygon at pv between pa and pb */
+static double corner_turn(const double *pa, const double *pv, const double *pb)
+{
+    double e1[2] = {pv[0] - pa[0], pv[1] - pa[1]}, e2[2] = {pb[0] - pv[0], pb[1] - pv[1]};
+    return atan2(e1[0] * e2[1] - e1[1] * e2[0], e1[0] * e2[0] + e1[1] * e2[1]) * 180 / M_PI;
+}
+
+/* a polygon's turn tp against the sense of the template's turn tt (a turn of 3 deg or
+ * less has no sense, nor one near 180 deg: a blunt end between two legs that meet) */
+static int against(double tp, double tt)
+{
+    return (tp > 0) != (tt > 0) && fabs(tp) > 3 && fabs(tp) < 170;
+}
+
 /* index of the contour point nearest arc position s */
 static size_t at_arc(const double *cum, size_t n, double P, double s)
 {
@@ -655,11 +669,9 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                         pv = uv + 2 * vert[q];
                         pb = uv + 2 * (q + 1 < na ? vert[q + 1] : idx[b]);
                     }
-                    double e1[2] = {pv[0] - pa[0], pv[1] - pa[1]}, e2[2] = {pb[0] - pv[0], pb[1] - pv[1]};
-                    double tp = atan2(e1[0] * e2[1] - e1[1] * e2[0], e1[0] * e2[0] + e1[1] * e2[1]) * 180 / M_PI;
+                    double tp = corner_turn(pa, pv, pb);
                     double tt = tturn[prof->features[(a + 1 + act[q]) % F].index];
-                    /* (a turn near 180 deg, a blunt end between two legs that meet, has no sense) */
-                    if ((tp > 0) != (tt > 0) && fabs(tp) > 3 && fabs(tp) < 170 && fabs(tp) > worst) {
+                    if (against(tp, tt) && fabs(tp) > worst) {
                         worst = fabs(tp);
                         wq = act[q];
                     }
@@ -734,6 +746,74 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                         idx[(a + 1 + act[q]) % F] = hit[q];
                         fitted[(a + 1 + act[q]) % F] = 1;
                     }
+            }
+            /* which codes the kept corners are: the dropping above takes out the code
+             * whose vertex turned the wrong way, but the corners left may be its
+             * neighbours' (a boxy truck's roof runs on to its tail: the corner at the
+             * windshield's top is the roof's front, whichever of the two roof codes the
+             * first polyline gave the wrong turn). Each kept corner, in order, goes to
+             * the code whose place in the template's stretch is nearest its own place
+             * in the photo's (as a fraction of the stretch), among the codes of its
+             * turn's sense; a labelling no better than the one found by 2 % of the
+             * stretch stands */
+            if (na > 0 && na < k) {
+                double sig[32], tp[32];
+                for (size_t q = 0; q < na; q++) {
+                    size_t f = (a + 1 + act[q]) % F;
+                    sig[q] = fmod(cum[idx[f]] - s0 + 2 * P, P) / len;
+                    const double *pa = q ? uv + 2 * idx[(a + 1 + act[q - 1]) % F] : uv + 2 * idx[a];
+                    const double *pb = q + 1 < na ? uv + 2 * idx[(a + 1 + act[q + 1]) % F] : uv + 2 * idx[b];
+                    tp[q] = corner_turn(pa, uv + 2 * idx[f], pb);
+                }
+                double cost[33][33];
+                unsigned char from[33][33];
+                double phik[32];
+                for (size_t j = 0; j < k; j++)
+                    phik[j] = fmod(tcum[prof->features[(a + 1 + j) % F].index] - t0 + 2 * PT, PT) / tl;
+                /* cost[q][j]: corners 0..q-1 on codes among 0..j-1, corner q-1 on code j-1 */
+                for (size_t q = 0; q <= na; q++)
+                    for (size_t j = 0; j <= k; j++)
+                        cost[q][j] = INFINITY;
+                for (size_t j = 0; j <= k; j++)
+                    cost[0][j] = 0;
+                for (size_t q = 1; q <= na; q++)
+                    for (size_t j = q; j <= k; j++) {
+                        double tt = tturn[prof->features[(a + j) % F].index];
+                        if (against(tp[q - 1], tt))
+                            continue;
+                        double c = fabs(phik[j - 1] - sig[q - 1]);
+                        for (size_t jp = q - 1; jp < j; jp++)
+                            if (cost[q - 1][jp] + c < cost[q][j]) {
+                                cost[q][j] = cost[q - 1][jp] + c;
+                                from[q][j] = (unsigned char)jp;
+                            }
+                    }
+                double now = 0;
+                for (size_t q = 0; q < na; q++)
+                    now += fabs(phik[act[q]] - sig[q]);
+                size_t bj = 0;
+                for (size_t j = na; j <= k; j++)
+                    if (!bj || cost[na][j] < cost[na][bj])
+                        bj = j;
+                if (bj && cost[na][bj] < now - 0.02) {
+                    size_t lab[32], hitf[32];
+                    int fit_of[32];
+                    for (size_t q = na, j = bj; q > 0; j = from[q][j], q--)
+                        lab[q - 1] = j - 1;
+                    for (size_t q = 0; q < na; q++) {
+                        hitf[q] = idx[(a + 1 + act[q]) % F];
+                        fit_of[q] = fitted[(a + 1 + act[q]) % F];
+                        fitted[(a + 1 + act[q]) % F] = 0;
+                    }
+                    for (size_t j = 0; j < k; j++)
+                        dropped[j] = 1;
+                    for (size_t q = 0; q < na; q++) {
+                        act[q] = lab[q];
+                        dropped[lab[q]] = 0;
+                        idx[(a + 1 + lab[q]) % F] = hitf[q];
+                        fitted[(a + 1 + lab[q]) % F] = fit_of[q];
+                    }
+                }
             }
             /* the dropped ones: by arc length between their kept neighbours */
             for (size_t q = 0; q < k; q++) {

@@ -159,6 +159,12 @@ if [ -d "$DATA/car_photos" ]; then
   # facing: the Bronco faces right, the Hummer (a panelled wall behind it, GrabCut) left; on
   # both boxy bodies the better fit alone took the wrong one, the lower end (the hood) does not
   check "the Bronco is fitted mirrored (it faces right)" grep -q '"mirrored":[[:space:]]*true' run_bronco/report.json
+  # its roof runs on to the tail: the corner at the windshield's top is roof_front (the
+  # pixel read off the photo), whichever roof code the first polyline turned the wrong way
+  check "the Bronco's roof_front is the windshield's top, roof_rear behind it" node -e '
+    const r = JSON.parse(require("fs").readFileSync("run_bronco/report.json"));
+    const f = r.features.find(x => x.name === "roof_front"), b = r.features.find(x => x.name === "roof_rear");
+    process.exit(f && b && Math.hypot(f.x_px - 863, f.y_px - 240) < 25 && b.x_px < 600 ? 0 : 1)'
   check "run on the Hummer exports a morph, not mirrored (it faces left)" sh -c '"$0" run --template sedan --image "$1" \
     -o run_hummer >/dev/null && grep -q "\"mirrored\":[[:space:]]*false" run_hummer/report.json' \
     "$M" "$DATA/car_photos/pk_2026_GMC_HUMMER_EV_SUV.jpg"
