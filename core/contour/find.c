@@ -199,15 +199,18 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
     /* the erosion gated the flood; what it held back beside the shadow goes too, and
      * so does the shadow's side of a sharp edge (it blends into a dark tyre) */
     for (int pass = 0; pass < 4; pass++) {
+        size_t marked = 0;
         for (int y = 1; y < h - 1; y++)
             for (int x = 1; x < w - 1; x++) {
                 size_t i = (size_t)y * w + x;
-                int beside = cand[i - 1] == 2 || cand[i + 1] == 2 || cand[i - (size_t)w] == 2 ||
-                             cand[i + (size_t)w] == 2;
-                if (mask[i] && (pre[i] == 1 || (pre[i] == 3 && pass >= 2)) && beside)
+                if (!mask[i] || !(pre[i] == 1 || (pre[i] == 3 && pass >= 2)))
+                    continue;
+                if (cand[i - 1] == 2 || cand[i + 1] == 2 || cand[i - (size_t)w] == 2 || cand[i + (size_t)w] == 2) {
                     pre[i] = 2;
+                    marked++;
+                }
             }
-        for (size_t i = 0; i < (size_t)w * h; i++)
+        for (size_t i = 0; i < (size_t)w * h && marked; i++)
             if (pre[i] == 2 && mask[i]) {
                 mask[i] = 0;
                 cand[i] = 2;
@@ -975,9 +978,12 @@ static size_t cut_loops(double *xy, size_t n, size_t span)
         double bx = xy[2 * i1], by = xy[2 * i1 + 1];
         size_t cut = 0;
         double cx = 0, cy = 0;
+        double lx = fmin(ax, bx), hx = fmax(ax, bx), ly = fmin(ay, by), hy = fmax(ay, by);
         for (size_t k = 2; k <= span && i + k + 1 < n; k++) {
             size_t j = i + k, j1 = j + 1;
             double px = xy[2 * j], py = xy[2 * j + 1], qx = xy[2 * j1], qy = xy[2 * j1 + 1];
+            if ((px < lx && qx < lx) || (px > hx && qx > hx) || (py < ly && qy < ly) || (py > hy && qy > hy))
+                continue; /* apart: no crossing */
             double d = (bx - ax) * (qy - py) - (by - ay) * (qx - px);
             if (fabs(d) < 1e-12)
                 continue;
@@ -1608,8 +1614,12 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
              * chroma edge */
             size_t m = 0;
             for (int y = 1; y < h - 1; y++)
-                for (int x = 1; x < w - 1; x++)
-                    if (x < bw || y < mh || x >= w - bw || y >= h - mh) {
+                for (int x = 1; x < w - 1; x++) {
+                    if (!(x < bw || y < mh || x >= w - bw || y >= h - mh)) {
+                        x = w - bw - 1; /* on to the row's right margin (the median takes them in any order) */
+                        continue;
+                    }
+                    {
                         float gx[4], gy[4];
                         for (int c = 0; c < nc; c++) {
                             const float *d = wc[c].data;
@@ -1618,6 +1628,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                         }
                         scratch[m++] = sqrtf(grad_trace(gx, gy, nc, chroma));
                     }
+                }
             float gmed = m ? select_kth(scratch, m, m / 2) : 0;
             if (chroma)
                 g_chroma = 8 * gmed > 0.004f ? 8 * gmed : 0.004f;
