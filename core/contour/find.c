@@ -1495,15 +1495,18 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         int mw = w / 25 > 2 ? w / 25 : 2, mh = h / 25 > 2 ? h / 25 : 2;
         float *row_l = rowtab, *row_r = rowtab + (size_t)h * nc, *colp = rowtab + 2 * (size_t)h * nc;
         if (!bg) {
+            /* (each row's two medians in a scratch of its own: rows in parallel) */
+#pragma omp parallel for schedule(static) collapse(2)
             for (int c = 0; c < nc; c++) {
                 for (int y = 0; y < h; y++) {
                     const float *r = wc[c].data + (size_t)y * w;
+                    float *sc = scratch + ((size_t)c * h + y) * (size_t)mw;
                     for (int k = 0; k < mw; k++)
-                        scratch[k] = r[k];
-                    row_l[(size_t)c * h + y] = select_kth(scratch, (size_t)mw, (size_t)mw / 2);
+                        sc[k] = r[k];
+                    row_l[(size_t)c * h + y] = select_kth(sc, (size_t)mw, (size_t)mw / 2);
                     for (int k = 0; k < mw; k++)
-                        scratch[k] = r[w - 1 - k];
-                    row_r[(size_t)c * h + y] = select_kth(scratch, (size_t)mw, (size_t)mw / 2);
+                        sc[k] = r[w - 1 - k];
+                    row_r[(size_t)c * h + y] = select_kth(sc, (size_t)mw, (size_t)mw / 2);
                 }
             }
             /* a row whose margins disagree strongly has the object at one of them (a
@@ -1535,17 +1538,20 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                     }
             }
             for (int c = 0; c < nc; c++) {
-                /* residual x profile from the top and bottom bands, then a box filter */
+                /* residual x profile from the top and bottom bands (each column in a
+                 * scratch of its own, in parallel), then a box filter */
+#pragma omp parallel for schedule(static)
                 for (int x = 0; x < w; x++) {
                     int m = 0;
                     double tx = (double)x / (w - 1);
+                    float *sc = scratch + (size_t)x * 2 * (size_t)mh;
                     for (int band = 0; band < 2; band++)
                         for (int k = 0; k < mh; k++) {
                             int y = band ? h - 1 - k : k;
                             double base = (1 - tx) * row_l[(size_t)c * h + y] + tx * row_r[(size_t)c * h + y];
-                            scratch[m++] = (float)(wc[c].data[(size_t)y * w + x] - base);
+                            sc[m++] = (float)(wc[c].data[(size_t)y * w + x] - base);
                         }
-                    colp[(size_t)c * w + x] = select_kth(scratch, (size_t)m, (size_t)m / 2);
+                    colp[(size_t)c * w + x] = select_kth(sc, (size_t)m, (size_t)m / 2);
                 }
                 int rad = w / 40 > 1 ? w / 40 : 1;
                 for (int x = 0; x < w; x++) {
@@ -1608,10 +1614,16 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
         smoothed = 1;
-        for (int chroma = 0; chroma < (nc >= 3 ? 2 : 1); chroma++) {
+        /* (the two levels side by side, each in its half of the scratch, when the
+         * border's pixels fit in half a plane) */
+        int levels = nc >= 3 ? 2 : 1;
+        size_t half = 2 * ((size_t)mh * w + (size_t)bw * h) <= n / 2 ? n / 2 : 0;
+#pragma omp parallel for schedule(static, 1) if (levels == 2 && half)
+        for (int chroma = 0; chroma < levels; chroma++) {
             /* the backdrop's gradient level: the median over the border, smoothed; then
              * its chroma gradient's (each channel's less their mean), for a sliver's
              * chroma edge */
+            float *sc = scratch + (size_t)chroma * half;
             size_t m = 0;
             for (int y = 1; y < h - 1; y++)
                 for (int x = 1; x < w - 1; x++) {
@@ -1626,10 +1638,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                             gx[c] = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
                             gy[c] = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
                         }
-                        scratch[m++] = sqrtf(grad_trace(gx, gy, nc, chroma));
+                        sc[m++] = sqrtf(grad_trace(gx, gy, nc, chroma));
                     }
                 }
-            float gmed = m ? select_kth(scratch, m, m / 2) : 0;
+            float gmed = m ? select_kth(sc, m, m / 2) : 0;
             if (chroma)
                 g_chroma = 8 * gmed > 0.004f ? 8 * gmed : 0.004f;
             else
