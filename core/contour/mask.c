@@ -41,6 +41,55 @@ float mc_otsu_threshold(const mc_plane *p)
     return (t + 0.5f) / 255.0f;
 }
 
+/* Span flood: labels with `id` the run of pixels with label `from` through (x, y) and
+ * every run reached from it (rows above and below, over the run's columns, widened by
+ * one each side when diag: 8-connected, else 4-connected); returns the pixels labelled.
+ * The stack holds one int per run (a run's first pixel), at most w h / 2 of them. */
+static size_t span_fill(int *label, int w, int h, int x, int y, int from, int id, int diag, int *stack)
+{
+    size_t count = 0, sp = 0;
+    /* label the seed's run, push its start */
+    int xl = x, xr = x;
+    int *row = label + (size_t)y * w;
+    while (xl > 0 && row[xl - 1] == from)
+        xl--;
+    while (xr + 1 < w && row[xr + 1] == from)
+        xr++;
+    for (int q = xl; q <= xr; q++)
+        row[q] = id;
+    count += (size_t)(xr - xl + 1);
+    stack[sp++] = y * w + xl;
+    while (sp) {
+        int c = stack[--sp];
+        int cy = c / w, cx = c - cy * w, ce = cx;
+        const int *crow = label + (size_t)cy * w;
+        while (ce + 1 < w && crow[ce + 1] == id)
+            ce++;
+        int a = diag && cx > 0 ? cx - 1 : cx, b = diag && ce + 1 < w ? ce + 1 : ce;
+        for (int dy = -1; dy <= 1; dy += 2) {
+            int ny = cy + dy;
+            if (ny < 0 || ny >= h)
+                continue;
+            int *nrow = label + (size_t)ny * w;
+            for (int q = a; q <= b; q++) {
+                if (nrow[q] != from)
+                    continue;
+                int l = q, r = q;
+                while (l > 0 && nrow[l - 1] == from)
+                    l--;
+                while (r + 1 < w && nrow[r + 1] == from)
+                    r++;
+                for (int t = l; t <= r; t++)
+                    nrow[t] = id;
+                count += (size_t)(r - l + 1);
+                stack[sp++] = ny * w + l;
+                q = r;
+            }
+        }
+    }
+    return count;
+}
+
 mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches,
                           size_t *out_second)
 {
@@ -52,29 +101,12 @@ mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_
         label[i] = mask[i] ? 0 : -1;
     int id = 0, best = 0;
     size_t best_size = 0, second_size = 0;
+    /* the pieces, numbered in scan order of their first pixel */
     for (size_t s = 0; s < N; s++) {
         if (label[s] != 0)
             continue;
         id++;
-        size_t size = 0, sp = 0;
-        stack[sp++] = (int)s;
-        label[s] = id;
-        while (sp) {
-            int c = stack[--sp];
-            size++;
-            int x = c % w, y = c / w;
-            for (int dy = -1; dy <= 1; dy++)
-                for (int dx = -1; dx <= 1; dx++) {
-                    int a = x + dx, b = y + dy;
-                    if (a < 0 || b < 0 || a >= w || b >= h)
-                        continue;
-                    int q = b * w + a;
-                    if (label[q] == 0) {
-                        label[q] = id;
-                        stack[sp++] = q;
-                    }
-                }
-        }
+        size_t size = span_fill(label, w, h, (int)(s % (size_t)w), (int)(s / (size_t)w), 0, id, 1, stack);
         if (size > best_size) {
             second_size = best_size;
             best_size = size;
@@ -82,46 +114,29 @@ mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_
         } else if (size > second_size)
             second_size = size;
     }
-    /* keep the piece, then fill what the outside cannot reach (4-connected) */
-    for (size_t i = 0; i < N; i++)
-        mask[i] = best && label[i] == best;
-    for (size_t i = 0; i < N; i++)
-        label[i] = 0;
-    size_t sp = 0;
+    /* keep the piece, then fill what the outside cannot reach (4-connected): the
+     * outside is labelled 1 from every border pixel off the piece */
     int touches = 0;
+    for (size_t i = 0; i < N; i++) {
+        mask[i] = best && label[i] == best;
+        label[i] = mask[i] ? -1 : 0;
+    }
     for (int x = 0; x < w; x++)
         for (int k = 0; k < 2; k++) {
-            int q = (k ? h - 1 : 0) * w + x;
-            touches |= mask[q];
-            if (!mask[q] && !label[q]) {
-                label[q] = 1;
-                stack[sp++] = q;
-            }
+            int y = k ? h - 1 : 0;
+            touches |= mask[(size_t)y * w + x];
+            if (label[(size_t)y * w + x] == 0)
+                span_fill(label, w, h, x, y, 0, 1, 0, stack);
         }
     for (int y = 0; y < h; y++)
         for (int k = 0; k < 2; k++) {
-            int q = y * w + (k ? w - 1 : 0);
-            touches |= mask[q];
-            if (!mask[q] && !label[q]) {
-                label[q] = 1;
-                stack[sp++] = q;
-            }
+            int x = k ? w - 1 : 0;
+            touches |= mask[(size_t)y * w + x];
+            if (label[(size_t)y * w + x] == 0)
+                span_fill(label, w, h, x, y, 0, 1, 0, stack);
         }
-    while (sp) {
-        int c = stack[--sp];
-        int x = c % w, y = c / w;
-        const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
-        for (int k = 0; k < 4; k++) {
-            int a = x + dx[k], b = y + dy[k];
-            if (a < 0 || b < 0 || a >= w || b >= h)
-                continue;
-            int q = b * w + a;
-            if (!mask[q] && !label[q]) {
-                label[q] = 1;
-                stack[sp++] = q;
-            }
-        }
-    }
+    for (size_t i = 0; i < N; i++)
+        label[i] = label[i] == 1;
     size_t area = 0;
     for (size_t i = 0; i < N; i++) {
         mask[i] = !label[i];
