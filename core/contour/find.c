@@ -1377,6 +1377,66 @@ static size_t drop_excursions(double *xy, size_t n)
     return m;
 }
 
+/* Drops notches under a filled pocket: a run of points that left the outline smoothly
+ * into the object and came back by a jump of more than 3 px (the polish followed a
+ * highlight band's edge down from the faint outline above it and lost it at the band's
+ * end). On such a jump, the start is looked for up to 20 points back: the one nearest
+ * the jump from which the points between lie 3 px or more into the object off the
+ * chord (at their deepest, and under 1.5 px out of it), the deepest at least half the
+ * chord's length off it, the chord no longer than the points it spans (the outline runs
+ * on about a pixel a point). The points between go when their deepest lies in a column
+ * that fill_pockets filled from the top, between its new edge and the band's (lines pl,
+ * working px; the points are in the full-resolution box at (ox, oy), sx and sy full
+ * pixels a working one). Elsewhere a notch may be the object's own (a roof rail's gap, a
+ * tyre's tread). Returns the new count. */
+static size_t drop_notches(double *xy, size_t n, const pocket_line *pl, size_t npl, double ox, double oy, double sx,
+                           double sy)
+{
+    if (n < 48 || !npl)
+        return n;
+    double area2 = 0; /* the winding: which side of a chord is into the object */
+    for (size_t i = 0; i < n; i++) {
+        size_t k = (i + 1) % n;
+        area2 += xy[2 * i] * xy[2 * k + 1] - xy[2 * k] * xy[2 * i + 1];
+    }
+    size_t m = 0;
+    for (size_t j = 0; j < n; j++) {
+        /* xy[0..m) is the output so far, j the next input point */
+        double jx = xy[2 * j], jy = xy[2 * j + 1];
+        if (m >= 4 && hypot(jx - xy[2 * (m - 1)], jy - xy[2 * (m - 1) + 1]) > 3) {
+            long cut = -1;
+            for (long i = (long)m - 3; i >= 0 && i >= (long)m - 20 && cut < 0; i--) {
+                double cx = jx - xy[2 * i], cy = jy - xy[2 * i + 1], cl = hypot(cx, cy);
+                if (!(cl > 0) || cl > (double)((long)m - i))
+                    continue;
+                double depth = 0, out = 0;
+                size_t qd = (size_t)i + 1;
+                for (size_t q = (size_t)i + 1; q < m; q++) {
+                    double c = (cx * (xy[2 * q + 1] - xy[2 * i + 1]) - cy * (xy[2 * q] - xy[2 * i])) / cl;
+                    c = area2 > 0 ? c : -c; /* positive: into the object */
+                    if (c > depth) {
+                        depth = c;
+                        qd = q;
+                    }
+                    out = fmax(out, -c);
+                }
+                if (!(depth >= 3 && depth >= 0.5 * cl && out < 1.5))
+                    continue;
+                double xw = (xy[2 * qd] + ox + 0.5) / sx - 0.5, yw = (xy[2 * qd + 1] + oy + 0.5) / sy - 0.5;
+                for (size_t k = 0; k < npl && cut < 0; k++)
+                    if (pl[k].dir == 0 && fabs(pl[k].i - xw) <= 1.5 && yw >= pl[k].y0 - 2 && yw <= pl[k].y1 + 2)
+                        cut = i;
+            }
+            if (cut >= 0)
+                m = (size_t)cut + 1;
+        }
+        xy[2 * m] = jx;
+        xy[2 * m + 1] = jy;
+        m++;
+    }
+    return m;
+}
+
 void mc_contour_workspace_free(mc_contour_workspace *ws)
 {
     if (!ws)
@@ -1874,6 +1934,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             nr = snap_to_chroma(res, nr, snapy, rw);
         nr = cut_loops(res, nr, 40);
         nr = drop_excursions(res, nr);
+        if (pocket)
+            nr = drop_notches(res, nr, plines, npl, rx0, ry0, sx, sy);
         if (fband.on)
             nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
         {
