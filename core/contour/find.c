@@ -1691,15 +1691,13 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                         x = w - bw - 1; /* on to the row's right margin (the median takes them in any order) */
                         continue;
                     }
-                    {
-                        float gx[4], gy[4];
-                        for (int c = 0; c < nc; c++) {
-                            const float *d = wc[c].data;
-                            gx[c] = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
-                            gy[c] = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
-                        }
-                        sc[m++] = sqrtf(grad_trace(gx, gy, nc, chroma));
+                    float gx[4], gy[4];
+                    for (int c = 0; c < nc; c++) {
+                        const float *d = wc[c].data;
+                        gx[c] = 0.5f * (d[(size_t)y * w + x + 1] - d[(size_t)y * w + x - 1]);
+                        gy[c] = 0.5f * (d[(size_t)(y + 1) * w + x] - d[(size_t)(y - 1) * w + x]);
                     }
+                    sc[m++] = sqrtf(grad_trace(gx, gy, nc, chroma));
                 }
             float gmed = m ? select_kth(sc, m, m / 2) : 0;
             if (chroma)

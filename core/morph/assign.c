@@ -3,7 +3,8 @@
  * the box-normalised template has them. The codes between two anchors are the corners
  * of the control polygon of a quadratic B-spline fitted to that stretch (started from
  * the best polyline through it, with the template's proportions as a weak prior; a code
- * whose corner the photo lacks is left out and placed by arc length), each at the
+ * whose corner the photo lacks is left out and placed by arc length, the corners kept
+ * going to the codes whose places in the template's stretch fit theirs), each at the
  * half-turn point of its rounded corner; a single code between two anchors goes to its
  * half-turn point on the contour itself. Contour order is kept, each hit gets a
  * confidence, user pins override. Depends on mc/morph.h and LAPACKE. */
