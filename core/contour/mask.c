@@ -41,24 +41,31 @@ float mc_otsu_threshold(const mc_plane *p)
     return (t + 0.5f) / 255.0f;
 }
 
+/* labels with id the run of pixels with label `from` in row through x; *l gets its
+ * first column; returns its length */
+static int label_run(int *row, int w, int x, int from, int id, int *l)
+{
+    int a = x, b = x;
+    while (a > 0 && row[a - 1] == from)
+        a--;
+    while (b + 1 < w && row[b + 1] == from)
+        b++;
+    for (int t = a; t <= b; t++)
+        row[t] = id;
+    *l = a;
+    return b - a + 1;
+}
+
 /* Span flood: labels with `id` the run of pixels with label `from` through (x, y) and
  * every run reached from it (rows above and below, over the run's columns, widened by
  * one each side when diag: 8-connected, else 4-connected); returns the pixels labelled.
  * The stack holds one int per run (a run's first pixel), at most w h / 2 of them. */
 static size_t span_fill(int *label, int w, int h, int x, int y, int from, int id, int diag, int *stack)
 {
-    size_t count = 0, sp = 0;
-    /* label the seed's run, push its start */
-    int xl = x, xr = x;
-    int *row = label + (size_t)y * w;
-    while (xl > 0 && row[xl - 1] == from)
-        xl--;
-    while (xr + 1 < w && row[xr + 1] == from)
-        xr++;
-    for (int q = xl; q <= xr; q++)
-        row[q] = id;
-    count += (size_t)(xr - xl + 1);
-    stack[sp++] = y * w + xl;
+    size_t sp = 0;
+    int l;
+    size_t count = (size_t)label_run(label + (size_t)y * w, w, x, from, id, &l);
+    stack[sp++] = y * w + l;
     while (sp) {
         int c = stack[--sp];
         int cy = c / w, cx = c - cy * w, ce = cx;
@@ -74,16 +81,10 @@ static size_t span_fill(int *label, int w, int h, int x, int y, int from, int id
             for (int q = a; q <= b; q++) {
                 if (nrow[q] != from)
                     continue;
-                int l = q, r = q;
-                while (l > 0 && nrow[l - 1] == from)
-                    l--;
-                while (r + 1 < w && nrow[r + 1] == from)
-                    r++;
-                for (int t = l; t <= r; t++)
-                    nrow[t] = id;
-                count += (size_t)(r - l + 1);
+                int len = label_run(nrow, w, q, from, id, &l);
+                count += (size_t)len;
                 stack[sp++] = ny * w + l;
-                q = r;
+                q = l + len - 1;
             }
         }
     }

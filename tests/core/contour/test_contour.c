@@ -114,6 +114,27 @@ static void specular_band(void **state)
  * of a circle fitted to the contour on its lower flanks (before it, a point or two where
  * the strip's end met the tyre were 4-7 px off). The whole floor holds on 36 frames
  * (seeds 400-411 and 420-443), and on a grey coupe's notch at its band's end. */
+/* one frame with a contact shadow, scored and printed, the floor asserted */
+static double contact_frame(int style, int colour, unsigned seed)
+{
+    studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, 1};
+    studio_frame f;
+    assert_true(studio_render(&p, &f));
+    mc_plane ch[3];
+    studio_planes(&f, 1280, 720, ch);
+    mc_contour_result r;
+    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+    studio_score sc = studio_compare(&f, r.xy, r.count);
+    print_message("%-9s %-4s seed %u with a contact shadow: mean %.3f p95 %.3f max %.2f px\n", style_name[style],
+                  colour_name[colour], seed, sc.mean, sc.p95, sc.max);
+    assert_true(sc.mean < 0.5);
+    assert_true(sc.p95 < 1.0);
+    assert_true(sc.max < 3.0);
+    mc_contour_result_free(&r);
+    studio_free(&f);
+    return sc.max;
+}
+
 static void contact_shadow(void **state)
 {
     (void)state;
@@ -123,44 +144,12 @@ static void contact_shadow(void **state)
             for (int colour = 0; colour < 3; colour++) {
                 unsigned seed = k ? 420u + 12u * (unsigned)(k - 1) + (unsigned)(3 * style + colour)
                                   : 400u + (unsigned)(3 * style + colour);
-                studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, 1};
-                studio_frame f;
-                assert_true(studio_render(&p, &f));
-                mc_plane ch[3];
-                studio_planes(&f, 1280, 720, ch);
-                mc_contour_result r;
-                assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
-                studio_score sc = studio_compare(&f, r.xy, r.count);
-                print_message("%-9s %-4s seed %u with a contact shadow: mean %.3f p95 %.3f max %.2f px\n",
-                              style_name[style], colour_name[colour], seed, sc.mean, sc.p95, sc.max);
-                assert_true(sc.mean < 0.5);
-                assert_true(sc.p95 < 1.0);
-                assert_true(sc.max < 3.0);
-                worst = fmax(worst, sc.max);
-                mc_contour_result_free(&r);
-                studio_free(&f);
+                worst = fmax(worst, contact_frame(style, colour, seed));
             }
     /* and a grey coupe whose highlight band ends under the faint outline of its deck: the
      * polish followed the band's edge down there and came back by a jump, a notch 8 px
      * deep (seed 319), now dropped */
-    {
-        studio p = {1280, 720, 3, 1, 319, 1, 1, 90, 0.008, 0.7, 0, 0, 1};
-        studio_frame f;
-        assert_true(studio_render(&p, &f));
-        mc_plane ch[3];
-        studio_planes(&f, 1280, 720, ch);
-        mc_contour_result r;
-        assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
-        studio_score sc = studio_compare(&f, r.xy, r.count);
-        print_message("coupe     grey seed 319 with a contact shadow: mean %.3f p95 %.3f max %.2f px\n", sc.mean, sc.p95,
-                      sc.max);
-        assert_true(sc.mean < 0.5);
-        assert_true(sc.p95 < 1.0);
-        assert_true(sc.max < 3.0);
-        worst = fmax(worst, sc.max);
-        mc_contour_result_free(&r);
-        studio_free(&f);
-    }
+    worst = fmax(worst, contact_frame(3, 1, 319));
     print_message("contact shadow: 37 frames, worst max %.2f px\n", worst);
 }
 
