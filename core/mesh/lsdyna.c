@@ -652,7 +652,7 @@ static mc_status put_real16(mc_buf *o, double v, int width)
     int n = mc_format_real(v, width, 0, t);
     if (n <= 0)
         return MC_ERR_NUMERIC;
-    return mc_buf_printf(o, "%*s", width, t) ? MC_OK : MC_ERR_NOMEM;
+    return mc_buf_put_padded(o, t, (size_t)n, width) ? MC_OK : MC_ERR_NOMEM;
 }
 
 mc_status mc_lsdyna_write(const mc_mesh *m, mc_buf *o)
@@ -681,10 +681,10 @@ mc_status mc_lsdyna_write(const mc_mesh *m, mc_buf *o)
     ok = ok && mc_buf_puts(o, longf ? "*NODE +\n" : "*NODE\n");
     int wi = longf ? 20 : 8, wr = longf ? 20 : 16;
     for (size_t i = 0; i < m->node_count && ok; i++) {
-        ok = mc_buf_printf(o, "%*lld", wi, (long long)m->node_id[i]);
+        ok = mc_buf_put_int(o, (long long)m->node_id[i], wi);
         for (int k = 0; k < 3 && ok; k++)
             ok = put_real16(o, m->xyz[3 * i + k], wr) == MC_OK;
-        ok = ok && mc_buf_printf(o, "%*d%*d\n", wi, 0, wi, 0);
+        ok = ok && mc_buf_put_int(o, 0, wi) && mc_buf_put_int(o, 0, wi) && mc_buf_put(o, "\n", 1);
     }
     int shells = 0, solids = 0;
     for (size_t e = 0; e < m->elem_count; e++) {
@@ -705,9 +705,9 @@ mc_status mc_lsdyna_write(const mc_mesh *m, mc_buf *o)
                 n[k] = m->node_id[c[k]];
             if (t == MC_ELEM_TRIA3)
                 n[3] = n[2];
-            ok = mc_buf_printf(o, "%*lld%*lld", wi, (long long)m->elem_id[e], wi, (long long)m->elem_part[e]);
+            ok = mc_buf_put_int(o, (long long)m->elem_id[e], wi) && mc_buf_put_int(o, (long long)m->elem_part[e], wi);
             for (int k = 0; k < (t == MC_ELEM_QUAD8 ? 8 : 4) && ok; k++)
-                ok = mc_buf_printf(o, "%*lld", wi, (long long)n[k]);
+                ok = mc_buf_put_int(o, (long long)n[k], wi);
             ok = ok && mc_buf_puts(o, "\n");
         }
     }
@@ -734,11 +734,11 @@ mc_status mc_lsdyna_write(const mc_mesh *m, mc_buf *o)
                 for (int k = 0; k < 8; k++)
                     n[k] = m->node_id[c[k]];
             }
-            ok = mc_buf_printf(o, "%*lld%*lld", wi, (long long)m->elem_id[e], wi, (long long)m->elem_part[e]);
+            ok = mc_buf_put_int(o, (long long)m->elem_id[e], wi) && mc_buf_put_int(o, (long long)m->elem_part[e], wi);
             if (longf)
                 ok = ok && mc_buf_puts(o, "\n");
             for (int k = 0; k < 8 && ok; k++)
-                ok = mc_buf_printf(o, "%*lld", wi, (long long)n[k]);
+                ok = mc_buf_put_int(o, (long long)n[k], wi);
             ok = ok && mc_buf_puts(o, "\n");
         }
     }
@@ -747,8 +747,8 @@ mc_status mc_lsdyna_write(const mc_mesh *m, mc_buf *o)
         ok = mc_buf_printf(o, "*SET_NODE_LIST_TITLE\n%s\n%10lld%10.1f%10.1f%10.1f%10.1f\n", ns->name,
                            (long long)(ns->id ? ns->id : (int64_t)s + 1), 0.0, 0.0, 0.0, 0.0);
         for (size_t k = 0; k < ns->count && ok; k++)
-            ok = mc_buf_printf(o, "%10lld%s", (long long)m->node_id[ns->nodes[k]],
-                               (k % 8 == 7 || k + 1 == ns->count) ? "\n" : "");
+            ok = mc_buf_put_int(o, (long long)m->node_id[ns->nodes[k]], 10) &&
+                 (!(k % 8 == 7 || k + 1 == ns->count) || mc_buf_put(o, "\n", 1));
     }
     ok = ok && mc_buf_puts(o, "*END\n");
     return ok ? MC_OK : MC_ERR_NOMEM;

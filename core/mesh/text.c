@@ -65,6 +65,32 @@ int mc_buf_put(mc_buf *b, const char *s, size_t n)
 
 int mc_buf_puts(mc_buf *b, const char *s) { return mc_buf_put(b, s, strlen(s)); }
 
+int mc_buf_put_padded(mc_buf *b, const char *s, size_t n, int width)
+{
+    size_t pad = width > 0 && (size_t)width > n ? (size_t)width - n : 0;
+    if (!mc_buf_reserve(b, pad + n))
+        return 0;
+    memset(b->data + b->len, ' ', pad);
+    memcpy(b->data + b->len + pad, s, n);
+    b->len += pad + n;
+    b->data[b->len] = 0;
+    return 1;
+}
+
+int mc_buf_put_int(mc_buf *b, long long v, int width)
+{
+    char t[24];
+    int n = 0;
+    unsigned long long u = v < 0 ? 0ull - (unsigned long long)v : (unsigned long long)v;
+    do {
+        t[sizeof t - 1 - n++] = (char)('0' + u % 10);
+        u /= 10;
+    } while (u);
+    if (v < 0)
+        t[sizeof t - 1 - n++] = '-';
+    return mc_buf_put_padded(b, t + sizeof t - n, (size_t)n, width);
+}
+
 int mc_buf_printf(mc_buf *b, const char *fmt, ...)
 {
     char tmp[512];

@@ -20,6 +20,9 @@ int mc_next_line(const char *text, size_t len, size_t *pos, unsigned long *no, m
 int mc_buf_reserve(mc_buf *b, size_t extra);
 int mc_buf_put(mc_buf *b, const char *s, size_t n);
 int mc_buf_puts(mc_buf *b, const char *s);
+/* s (n bytes) right-justified in width, as printf's "%*s"; v as "%*lld" */
+int mc_buf_put_padded(mc_buf *b, const char *s, size_t n, int width);
+int mc_buf_put_int(mc_buf *b, long long v, int width);
 int mc_buf_printf(mc_buf *b, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
