@@ -233,6 +233,7 @@ static void swap_alt(mc_pipeline *p)
 mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name, char *msg, size_t cap)
 {
     double t0 = mc_now_ms();
+    p->fit_missed = 0;
     int nc = im->channels - im->has_alpha;
     mc_plane ch[4], al;
     for (int c = 0; c < nc && c < 4; c++)
@@ -275,15 +276,25 @@ mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name
         st = mc_fit_frame(&p->fit, p->contour.xy, p->contour.count, &fp);
     }
     p->ms_fit = mc_now_ms() - t1;
+    double miss = p->fit.length > 0 ? 100 * p->fit.residual / p->fit.length : 0;
+    p->fit_missed = st == MC_OK && miss > MC_PIPELINE_MISSED_PCT;
+    if (p->fit_missed) {
+        st = MC_ERR_NUMERIC;
+        snprintf(msg, cap,
+                 "%s: the morphed profile misses the contour by up to %.1f %% of the length (more than %.0f %%): "
+                 "the contour is not (only) the object's, or the template is not its kind; the result is not "
+                 "exported (see overlay.png and report.json)",
+                 name, miss, MC_PIPELINE_MISSED_PCT);
+    }
     p->fit_status = st;
-    if (st == MC_ERR_NUMERIC)
+    if (st == MC_ERR_NUMERIC && !p->fit_missed)
         snprintf(msg, cap,
                  "%s: the morph inverts or collapses %d element%s; the result is not exported as a good one "
                  "(see report.json)",
                  name, p->fit.inverted, p->fit.inverted == 1 ? "" : "s");
     else if (st == MC_ERR_UNSUPPORTED)
         snprintf(msg, cap, "%s: --scale wheelbase needs the template's arch codes", p->template_name);
-    else if (st)
+    else if (st && !p->fit_missed)
         snprintf(msg, cap, "%s: fit: %s", name, mc_status_str(st));
     return st;
 }
@@ -515,7 +526,9 @@ mc_status mc_pipeline_write(mc_pipeline *p, const mc_image *im, const char *imag
         cJSON_AddStringToObject(mc, "command", "run");
         cJSON_AddStringToObject(mc, "template", p->template_name);
         cJSON_AddStringToObject(mc, "image", image_name);
-        cJSON_AddStringToObject(root, "status", p->fit_status == MC_OK ? "ok" : "inverted elements");
+        cJSON_AddStringToObject(root, "status", p->fit_status == MC_OK ? "ok"
+                                                : p->fit_missed         ? "contour missed"
+                                                                        : "inverted elements");
         char rough[512];
         cJSON *warn = cJSON_AddArrayToObject(root, "warnings");
         if (mc_pipeline_rough(p, rough, sizeof rough))

@@ -36,7 +36,9 @@ typedef struct mc_pipeline {
     int have_contour;
     mc_pipeline_options opt;
     double ms_template, ms_analyze, ms_contour, ms_fit; /* the last call of each */
-    mc_status fit_status; /* of the last frame: MC_OK, or MC_ERR_NUMERIC for an inverted element */
+    mc_status fit_status; /* of the last frame: MC_OK, or MC_ERR_NUMERIC for an inverted element
+                             or a missed contour */
+    int fit_missed;       /* the last frame's fit missed the contour by over MC_PIPELINE_MISSED_PCT */
     int stale_removed;    /* files of a previous run that mc_pipeline_write took out of DIR */
     /* the template without its wheels, for a photo with open arches (a clay buck): built
      * when first needed; after a frame that found no tyres it is swapped in as the
@@ -46,6 +48,11 @@ typedef struct mc_pipeline {
     mc_fit alt_fit;
     int have_alt, open_arches;
 } mc_pipeline;
+
+/** A fit whose morphed profile misses the contour by more than this (% of the length)
+ *  is not exported: the contour is then not (only) the object's, or the template is not
+ *  the object's kind, and the morph says nothing about it. */
+#define MC_PIPELINE_MISSED_PCT 8.0
 
 /** A fit that stands (nothing folded) but is rough: its largest miss of the contour past
  *  3 % of the length, or more than 1 % of the elements past an error limit that were not
@@ -60,7 +67,8 @@ mc_status mc_pipeline_open(mc_pipeline *p, const char *template_spec, const mc_p
 /** One frame: contour (alpha, else colour against the border), then the fit. A frame with
  *  no object is MC_ERR_NUMERIC with a message; a morph that inverts an element is
  *  MC_ERR_NUMERIC too, with p->fit_status set and the result kept (nothing should be
- *  exported as if it were good). */
+ *  exported as if it were good), and so is one that misses the contour by more than
+ *  MC_PIPELINE_MISSED_PCT (p->fit_missed set). */
 mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *image_name, char *msg, size_t cap);
 
 /** Writes DIR/model.glb, the morphed template in its own format (model.k for the

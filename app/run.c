@@ -192,7 +192,7 @@ static int run_job(const char *cmd, run_args *a)
         code = EXIT_USAGE;
     } else {
         if (st) {
-            fprintf(stderr, "morphcam %s: %s\n", cmd, msg); /* inverted elements: reported, not exported */
+            fprintf(stderr, "morphcam %s: %s\n", cmd, msg); /* folded or missed: reported, not exported */
             code = EXIT_RUNTIME;
         }
         if (p.contour.touches_border)
@@ -235,8 +235,9 @@ static int run_job(const char *cmd, run_args *a)
             if (!code && mc_pipeline_rough(&p, rough, sizeof rough))
                 fprintf(stderr, "morphcam %s: %s: warning: %s\n", cmd, a->image, rough);
             if (code)
-                printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph folds elements%s)\n",
-                       a->dir, p.stale_removed ? "; a previous run's model there was removed" : "");
+                printf("wrote %s/: contour.csv, overlay.png, report.json (no model: the morph %s%s)\n", a->dir,
+                       p.fit_missed ? "misses the contour" : "folds elements",
+                       p.stale_removed ? "; a previous run's model there was removed" : "");
             else
                 printf("wrote %s/: model.glb, %s, cb1.json, contour.csv, overlay.png, report.json\n", a->dir,
                        p.builtin ? "model.k" : "model.* (the template's format)");

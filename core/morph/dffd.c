@@ -1,6 +1,8 @@
 /* Direct-manipulation FFD (Hsu, Hughes & Kaufman 1992): the control point
  * displacements that move given points to their targets, least squares with a
- * thin-plate smoothness term and a minimum-norm ridge, solved by Cholesky (LAPACKE).
+ * thin-plate smoothness term and a minimum-norm ridge, solved by Cholesky (LAPACKE);
+ * optionally under lower bounds on the map's stretch (a quadratic programme, solved by
+ * the dual active set method of Goldfarb & Idnani on the same factor).
  * The displacements lie in the view plane and are the same for every layer along w.
  * Depends on mc/morph.h, LAPACKE and libm. */
 #include "morph_internal.h"
@@ -9,6 +11,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
 
 /* adds w * g g^T for the stencil g (indices idx, coefficients co, cnt terms) */
 static void add_stencil(double *A, int N, const int *idx, const double *co, int cnt, double w)
@@ -38,6 +41,323 @@ static void point_metric(const double *t, double slide, double M[2][2])
     M[1][1] = 1 - k * ty * ty;
 }
 
+/* A stretch bound: sum_t co[t] x[idx[t]] >= h on the unknowns (at most 32 terms). */
+typedef struct stretch_bound {
+    int cnt, idx[32];
+    double co[32], h;
+} stretch_bound;
+
+static double bound_slack(const stretch_bound *b, const double *x)
+{
+    double s = 0;
+    for (int t = 0; t < b->cnt; t++)
+        s += b->co[t] * x[b->idx[t]];
+    return s - b->h;
+}
+
+/* y = L^-1 g for the bound's g, L the lower Cholesky factor (column-major, D x D) */
+static void forward_bound(const double *Lf, int D, const stretch_bound *b, double *y)
+{
+    memset(y, 0, (size_t)D * sizeof *y);
+    int first = D;
+    for (int t = 0; t < b->cnt; t++) {
+        y[b->idx[t]] += b->co[t];
+        first = b->idx[t] < first ? b->idx[t] : first;
+    }
+    for (int c = first; c < D; c++) {
+        if (y[c] == 0)
+            continue;
+        const double *col = Lf + (size_t)c * D;
+        double yc = y[c] /= col[c];
+        for (int r = c + 1; r < D; r++)
+            y[r] -= col[r] * yc;
+    }
+}
+
+/* x <- L^-T x */
+static void backward(const double *Lf, int D, double *x)
+{
+    for (int c = D - 1; c >= 0; c--) {
+        const double *col = Lf + (size_t)c * D;
+        double s = x[c];
+        for (int r = c + 1; r < D; r++)
+            s -= col[r] * x[r];
+        x[c] = s / col[c];
+    }
+}
+
+/* C C^T = S for the nw x nw leading block of S (leading dimension ld), C lower
+ * (row-major, leading dimension ld), rows from `from` on (those before it are kept: a
+ * row depends only on the rows above it). Returns 0, or -1 when S is not positive
+ * definite. */
+static int chol_lower(const double *S, double *C, int nw, int ld, int from)
+{
+    for (int i = from; i < nw; i++)
+        for (int j = 0; j <= i; j++) {
+            double sum = S[(size_t)i * ld + j];
+            for (int k = 0; k < j; k++)
+                sum -= C[(size_t)i * ld + k] * C[(size_t)j * ld + k];
+            if (i == j) {
+                if (!(sum > 0))
+                    return -1;
+                C[(size_t)i * ld + i] = sqrt(sum);
+            } else {
+                C[(size_t)i * ld + j] = sum / C[(size_t)j * ld + j];
+            }
+        }
+    return 0;
+}
+
+/* The minimiser of 1/2 d^T A d - b^T d under the bounds, given A's Cholesky factor L and
+ * the free minimiser d (replaced by the bounded one): the dual active set method of
+ * Goldfarb & Idnani (1983), in range-space form. From the free minimiser, the most
+ * violated bound joins; the step toward it keeps every active bound as an equality and
+ * every multiplier non-negative, and a bound whose multiplier reaches zero on the way
+ * leaves. With Y = L^-1 G_W^T for the active set W and S = Y^T Y = G_W A^-1 G_W^T (its
+ * Cholesky factor C kept, grown by a row as a bound joins, refactored when one leaves),
+ * a newcomer g with y = L^-1 g moves d by t L^-T (y - Y r) and the multipliers by
+ * -t r, r = S^-1 Y^T y. Returns the number of active bounds, or -1 when out of memory.
+ * It stops at cap active bounds or after a bounded number of steps, leaving the last
+ * iterate (the bounds then hold but for those left). */
+static int solve_bounded(const double *Lf, int D, double *d, const stretch_bound *bd, int nb)
+{
+    const double tol = 1e-6; /* (the bounds are on stretches: dimensionless) */
+    int any = 0;
+    for (int k = 0; k < nb && !any; k++)
+        any = bound_slack(bd + k, d) < -tol;
+    if (!any)
+        return 0;
+    const int cap = nb < 256 ? nb : 256;
+    double *Y = malloc((size_t)(cap + 1) * D * sizeof *Y), *S = malloc((size_t)cap * cap * sizeof *S);
+    double *C = malloc((size_t)cap * cap * sizeof *C), *u = malloc((size_t)cap * sizeof *u);
+    double *w = malloc((size_t)cap * sizeof *w), *r = malloc((size_t)cap * sizeof *r);
+    double *z = malloc((size_t)D * sizeof *z);
+    int *act = malloc((size_t)cap * sizeof *act);
+    unsigned char *in = calloc((size_t)nb, 1);
+    int nw = 0, mem = Y && S && C && u && w && r && z && act && in;
+    for (int steps = 0; mem && steps < 2 * cap;) {
+        /* the most violated bound joins */
+        int p = -1;
+        double worst = -tol;
+        for (int k = 0; k < nb; k++)
+            if (!in[k]) {
+                double sl = bound_slack(bd + k, d);
+                if (sl < worst) {
+                    worst = sl;
+                    p = k;
+                }
+            }
+        if (p < 0 || nw == cap)
+            break;
+        double *y = Y + (size_t)nw * D, up = 0; /* (the slot after the active ones) */
+        forward_bound(Lf, D, bd + p, y);
+        double yy = 0;
+        for (int q = 0; q < D; q++)
+            yy += y[q] * y[q];
+        for (; steps < 2 * cap; steps++) {
+            /* w = Y^T y, v = C^-1 w (into r), r = C^-T v; z~ = y - Y r */
+            for (int a = 0; a < nw; a++) {
+                const double *ya = Y + (size_t)a * D;
+                double sum = 0;
+                for (int q = 0; q < D; q++)
+                    sum += ya[q] * y[q];
+                w[a] = sum;
+            }
+            double vv = 0;
+            for (int a = 0; a < nw; a++) {
+                double sum = w[a];
+                for (int c = 0; c < a; c++)
+                    sum -= C[(size_t)a * cap + c] * r[c];
+                r[a] = sum / C[(size_t)a * cap + a];
+                vv += r[a] * r[a];
+            }
+            double npz = yy - vv; /* g^T z: what the step gains on the newcomer */
+            for (int a = nw - 1; a >= 0; a--) {
+                double sum = r[a];
+                for (int c = a + 1; c < nw; c++)
+                    sum -= C[(size_t)c * cap + a] * r[c];
+                r[a] = sum / C[(size_t)a * cap + a];
+            }
+            /* the dual step's limit: an active bound's multiplier reaching zero */
+            double t1 = INFINITY;
+            int drop = -1;
+            for (int a = 0; a < nw; a++)
+                if (r[a] > 0 && u[a] / r[a] < t1) {
+                    t1 = u[a] / r[a];
+                    drop = a;
+                }
+            /* the full step: the newcomer met (none when it depends on the active set) */
+            double t2 = npz > 1e-12 * yy ? -bound_slack(bd + p, d) / npz : INFINITY;
+            double t = fmin(t1, t2);
+            if (!isfinite(t)) {
+                steps = 2 * cap; /* (no way to meet it: leave the iterate as it is) */
+                break;
+            }
+            if (isfinite(t2)) {
+                memcpy(z, y, (size_t)D * sizeof *z);
+                for (int a = 0; a < nw; a++) {
+                    const double *ya = Y + (size_t)a * D;
+                    for (int q = 0; q < D; q++)
+                        z[q] -= r[a] * ya[q];
+                }
+                backward(Lf, D, z);
+                for (int q = 0; q < D; q++)
+                    d[q] += t * z[q];
+            }
+            for (int a = 0; a < nw; a++)
+                u[a] -= t * r[a];
+            up += t;
+            if (t == t2) {
+                /* the newcomer joins: S and C grow by a row */
+                for (int a = 0; a < nw; a++) {
+                    S[(size_t)nw * cap + a] = S[(size_t)a * cap + nw] = w[a];
+                    double sum = w[a];
+                    for (int c = 0; c < a; c++)
+                        sum -= C[(size_t)a * cap + c] * C[(size_t)nw * cap + c];
+                    C[(size_t)nw * cap + a] = sum / C[(size_t)a * cap + a];
+                }
+                S[(size_t)nw * cap + nw] = yy;
+                C[(size_t)nw * cap + nw] = sqrt(npz);
+                u[nw] = up;
+                act[nw++] = p;
+                in[p] = 1;
+                steps++;
+                break;
+            }
+            /* the bound whose multiplier reached zero leaves; the last active one takes its
+             * place and C is factored again */
+            in[act[drop]] = 0;
+            nw--;
+            if (drop != nw) {
+                act[drop] = act[nw];
+                u[drop] = u[nw];
+                memcpy(Y + (size_t)drop * D, Y + (size_t)nw * D, (size_t)D * sizeof *Y);
+                for (int a = 0; a < nw; a++) {
+                    S[(size_t)drop * cap + a] = S[(size_t)nw * cap + a];
+                    S[(size_t)a * cap + drop] = S[(size_t)a * cap + nw];
+                }
+                S[(size_t)drop * cap + drop] = S[(size_t)nw * cap + nw];
+            }
+            /* the newcomer's y sat in slot nw + 1: it moves down to slot nw */
+            memmove(Y + (size_t)nw * D, y, (size_t)D * sizeof *Y);
+            y = Y + (size_t)nw * D;
+            if (chol_lower(S, C, nw, cap, drop)) {
+                steps = 2 * cap;
+                break;
+            }
+        }
+    }
+    free(Y);
+    free(S);
+    free(C);
+    free(u);
+    free(w);
+    free(r);
+    free(z);
+    free(act);
+    free(in);
+    return mem ? nw : -1;
+}
+
+/* directions of the stretch bound at each sample point, over half a turn */
+#define STRETCH_DIRS 12
+
+/* sample points of the stretch bound along axis a: three per span */
+static int stretch_samples(const mc_lattice *L, int a)
+{
+    int count = a ? L->m : L->l;
+    return 3 * (L->basis == MC_BASIS_BSPLINE && count >= 4 ? count - 3 : count - 1);
+}
+
+/* the basis weights of one axis and their derivatives (by central differences: the
+ * cubic B-spline is C2, so across a knot too) at x in [0, 1] */
+static void basis_and_slope(mc_basis basis, int count, double x, double *w, double *dw)
+{
+    const double h = 1e-6;
+    double lo = x - h < 0 ? 0 : x - h, hi = x + h > 1 ? 1 : x + h, wl[64], wh[64];
+    mc_lattice_basis(basis, count, x, w);
+    mc_lattice_basis(basis, count, lo, wl);
+    mc_lattice_basis(basis, count, hi, wh);
+    for (int i = 0; i < count; i++)
+        dw[i] = (wh[i] - wl[i]) / (hi - lo);
+}
+
+/* The bounds on a lattice's stretch. Along each row of control columns the u
+ * difference of neighbours stays at least c times the current one, and likewise v along
+ * each column: the map's du'/du and dv'/dv are blends of these differences, so they are
+ * bounded everywhere. With both blocks coupled, also at sample points (three per span
+ * and axis) the map's stretch t^T J t along STRETCH_DIRS directions over half a turn,
+ * J its in-plane Jacobian there: the shear that squeezes a sloped panel is bounded too
+ * (15 degrees apart: between two of them the stretch falls short of c by at most 1.8 %
+ * of the difference of the two principal stretches). u unknowns at [0, N), v at [voff, voff + N). bd
+ * holds (l - 1) m + l (m - 1) + STRETCH_DIRS * the samples. Returns the count, or -1 when
+ * out of memory. */
+static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, stretch_bound *bd)
+{
+    const int l = L->l, m = L->m, N = l * m;
+    int nb = 0;
+    double (*pc)[2] = malloc((size_t)N * sizeof *pc); /* the control columns in (u, v) */
+    if (!pc)
+        return -1;
+    for (int q = 0; q < N; q++)
+        for (int a = 0; a < 2; a++) {
+            const double *p = L->ctrl + 3 * (size_t)q;
+            pc[q][a] = p[0] * L->axis[a][0] + p[1] * L->axis[a][1] + p[2] * L->axis[a][2];
+        }
+    for (int j = 0; j < m; j++)
+        for (int i = 0; i < l; i++) {
+            int q = j * l + i;
+            if (i + 1 < l && pc[q + 1][0] > pc[q][0]) {
+                double g = pc[q + 1][0] - pc[q][0];
+                bd[nb++] = (stretch_bound){2, {q, q + 1}, {-1 / g, 1 / g}, -(1 - c)};
+            }
+            if (j + 1 < m && pc[q + l][1] > pc[q][1]) {
+                double g = pc[q + l][1] - pc[q][1];
+                bd[nb++] = (stretch_bound){2, {voff + q, voff + q + l}, {-1 / g, 1 / g}, -(1 - c)};
+            }
+        }
+    int ns = stretch_samples(L, 0), nt = stretch_samples(L, 1);
+    for (int sj = 0; coupled && sj < nt; sj++)
+        for (int si = 0; si < ns; si++) {
+            double ws[64], dws[64], wt[64], dwt[64];
+            basis_and_slope(L->basis, l, (si + 0.5) / ns, ws, dws);
+            basis_and_slope(L->basis, m, (sj + 0.5) / nt, wt, dwt);
+            /* the columns that act here (at most 4 x 4) and the gradient of each's weight */
+            int cq[16], cnt = 0;
+            double gx[16], gy[16];
+            for (int j = 0; j < m; j++)
+                for (int i = 0; i < l; i++) {
+                    double a = dws[i] * wt[j] / L->size[0], b = ws[i] * dwt[j] / L->size[1];
+                    if ((a == 0 && b == 0) || cnt == 16)
+                        continue;
+                    cq[cnt] = j * l + i;
+                    gx[cnt] = a;
+                    gy[cnt++] = b;
+                }
+            double J0[2][2] = {{0, 0}, {0, 0}};
+            for (int k = 0; k < cnt; k++)
+                for (int a = 0; a < 2; a++) {
+                    J0[a][0] += gx[k] * pc[cq[k]][a];
+                    J0[a][1] += gy[k] * pc[cq[k]][a];
+                }
+            for (int dir = 0; dir < STRETCH_DIRS; dir++) {
+                double ang = dir * 3.141592653589793 / STRETCH_DIRS, ta = cos(ang), tb = sin(ang);
+                stretch_bound *bb = bd + nb++;
+                bb->cnt = 2 * cnt;
+                /* t^T (J0 + grad d) t >= c */
+                for (int k = 0; k < cnt; k++) {
+                    bb->idx[k] = cq[k];
+                    bb->co[k] = ta * ta * gx[k] + ta * tb * gy[k];
+                    bb->idx[cnt + k] = voff + cq[k];
+                    bb->co[cnt + k] = ta * tb * gx[k] + tb * tb * gy[k];
+                }
+                bb->h = c - (ta * ta * J0[0][0] + ta * tb * (J0[0][1] + J0[1][0]) + tb * tb * J0[1][1]);
+            }
+        }
+    free(pc);
+    return nb;
+}
+
 mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_duv, const unsigned char *fixed,
                         size_t count, const mc_dffd_params *params, double *residual)
 {
@@ -65,7 +385,7 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
     for (size_t p = 0; p < count; p++) {
         plane_weights(L, pts + 3 * p, ws, wt);
         int fx = fixed && fixed[p];
-        double w = fx ? wfix : 1;
+        double w = (fx ? wfix : 1) * (params && params->weight ? params->weight[p] : 1);
         int cnt = 0; /* l, m <= 64 */
         for (int j = 0; j < m; j++) {
             if (wt[j] == 0)
@@ -167,6 +487,35 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
         cols[N + i] = B[2 * i + 1];
     }
     lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', D, R, A, D, cols ? cols : B, D);
+    /* the stretch bounds, on the factor dposv left in A */
+    double cmin = params && params->min_stretch > 0 ? fmin(params->min_stretch, 1) : 0;
+    if (info == 0 && cmin > 0) {
+        size_t cap = (size_t)2 * N + STRETCH_DIRS * (size_t)stretch_samples(L, 0) * (size_t)stretch_samples(L, 1);
+        stretch_bound *bd = malloc(cap * sizeof *bd);
+        int nb = bd ? stretch_bounds(L, cmin, coupled, coupled ? N : 0, bd) : -1, got = nb;
+        if (nb >= 0 && coupled) {
+            got = solve_bounded(A, D, B, bd, nb);
+        } else if (nb >= 0) {
+            /* u and v apart, on the same factor: the u bounds act on the first column */
+            int nu = 0;
+            for (int k = 0; k < nb; k++)
+                if (bd[k].cnt == 2 && bd[k].idx[0] == bd[k].idx[1] - 1)
+                    bd[nu++] = bd[k];
+            got = solve_bounded(A, D, cols, bd, nu);
+            nu = 0;
+            for (int k = 0; k < nb; k++)
+                if (bd[k].cnt == 2 && bd[k].idx[0] != bd[k].idx[1] - 1)
+                    bd[nu++] = bd[k];
+            if (got >= 0)
+                got = solve_bounded(A, D, cols + N, bd, nu);
+        }
+        free(bd);
+        if (got < 0) {
+            free(cols);
+            st = MC_ERR_NOMEM;
+            goto done;
+        }
+    }
     for (int i = 0; i < N && cols; i++) {
         B[2 * i] = cols[i];
         B[2 * i + 1] = cols[N + i];

@@ -388,6 +388,24 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             tg[2 * a] = tg[2 * a + 1] = 0; /* a feature point holds in both directions */
     if (p.dffd.conformal == 0)
         p.dffd.conformal = 0.1;
+    /* the codes weigh more than the points between them, which slide; the map's stretch
+     * is bounded below, so no element is squeezed past 1 / min_stretch along any
+     * direction and the lattice cannot fold (where the two conflict, a code gives way a
+     * little before an element is crushed) */
+    double *pw = malloc((NP + nfix_used) * sizeof *pw);
+    if (!pw) {
+        free_work(img, al, pts, duv, fx);
+        return MC_ERR_NOMEM;
+    }
+    double cw = p.code_weight > 0 ? p.code_weight : 2;
+    for (size_t q = 0; q < NP + nfix_used; q++)
+        pw[q] = 1;
+    for (size_t k = 0, a = 0; k < S; a += prof->cb0.poly_per_segment[k], k++)
+        if (!fit->hits[k].inferred)
+            pw[a] = cw;
+    p.dffd.weight = pw;
+    if (p.dffd.min_stretch == 0)
+        p.dffd.min_stretch = 0.17;
     if (!(p.dffd.slide >= 1))
         p.dffd.tangent = tg;
     fit->smooth_used = smooth0;
@@ -508,6 +526,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             break;
     }
     free_work(img, al, pts, duv, fx);
+    free(pw);
     fit->ms_align = t1 - t0;
     fit->ms_features = t2 - t1;
     fit->ms_cb1 = t3 - t2;

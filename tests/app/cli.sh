@@ -144,9 +144,14 @@ if [ -d "$DATA/car_photos" ]; then
     --image "$DATA/car_photos/rembg_car-3_two_cars_street.jpg" -o run_street
   validate run_street/model.glb
   check "its report says GrabCut found the object" grep -q '"object_found_by":.*"grabcut"' run_street/report.json
-  check "and the backdrop model alone does not find it (no export)" sh -c '! "$0" run --template sedan --image "$1" \
+  mkdir -p run_street_bd && echo "a previous run's" >run_street_bd/model.glb # must not outlive a run that fails
+  check "and the backdrop model alone does not find it (no export, the stale model removed)" sh -c '! "$0" run --template sedan --image "$1" \
     -o run_street_bd --segment backdrop >/dev/null 2>&1 && [ ! -e run_street_bd/model.glb ]' \
     "$M" "$DATA/car_photos/rembg_car-3_two_cars_street.jpg"
+  # (that contour is the street's, not the car's: the fit misses it by far more than 8 %
+  # of the length, and says so rather than export a morph of the street)
+  check "the backdrop model's contour is said to be missed, not exported as a morph" sh -c \
+    'grep -q "\"status\":.*\"contour missed\"" run_street_bd/report.json'
   expect_exit 2 "--segment wants auto, backdrop or grabcut" "$M" run --template sedan \
     --image "$DATA/car_photos/rembg_car-3_two_cars_street.jpg" -o run_x --segment magic
   "$M" run --template sedan --image "$DATA/car_photos/pk_Tesla_Model_YL.jpg" -o run_tesla >/dev/null 2>tesla.err
@@ -170,6 +175,12 @@ if [ -d "$DATA/car_photos" ]; then
     "$M" "$DATA/car_photos/pk_2026_GMC_HUMMER_EV_SUV.jpg"
   validate run_hummer/model.glb
   validate run_tesla/model.glb
+  # the RAV4 (a tall rear on a short slope): the free DFFD folded 42 elements there; under
+  # the stretch bound no element is squeezed past 1 / 0.17, and the morph exports
+  "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Toyota_RAV4.png" -o run_rav4 >rav4.out 2>&1; rc=$?
+  check "run on the RAV4: exit 0, nothing inverted (the stretch bound)" sh -c '[ "$0" = 0 ] &&
+    grep -q ", 0 inverted by the morph" rav4.out && [ -s run_rav4/model.glb ]' "$rc"
+  validate run_rav4/model.glb
   mkdir -p run_rivian && echo "a previous run's" >run_rivian/model.glb # must not outlive a run that folds
   "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Rivian_R1S.png" -o run_rivian >/dev/null 2>rivian.err; rc=$?
   if [ $rc = 0 ]; then

@@ -128,6 +128,17 @@ typedef struct mc_dffd_params {
                               (the Cauchy-Riemann residuals of the displacement, cell by cell), so an
                               element keeps its shape where the thin plate alone would let a squeeze
                               in one direction go unresisted */
+    const double *weight;  /* NULL, or one weight per point (a fixed point's is then times
+                              fixed_weight) */
+    double min_stretch;    /* [0: none; the fit's default 0.17, negative for none] lower bound c on
+                              the map's in-plane stretch: du'/du and dv'/dv at least c everywhere
+                              in the box (bounded through the control points' differences), and
+                              t^T J t >= c along twelve directions at three sample points per span
+                              and axis (J the map's in-plane Jacobian), so no element is squeezed
+                              past 1/c along any direction, sheared flat or folded. The solve is
+                              then a quadratic programme (Goldfarb-Idnani dual active set on the
+                              Cholesky factor); on CB0 (the identity) the zero displacement meets
+                              every bound, so a solution always exists */
 } mc_dffd_params;
 
 /** Solves for in-plane control point displacements (the same for every layer along w,
@@ -158,6 +169,8 @@ typedef struct mc_fit_params {
                                       at their centroid, their shape kept */
     size_t rigid_set_count;
     mc_quality_limits limits;
+    double code_weight;    /* [2] weight of a held feature point in the DFFD, relative to the
+                              contour points between the codes */
     int check_open_arches; /* nonzero: return MC_ADJUSTED before the DFFD when no wheel of the
                               template finds a tyre in the photo (the caller fits a template
                               without wheels instead) */

@@ -18,10 +18,11 @@
 #include "mc/morph.h"
 #include "mc/templates.h"
 
-/* the level reached where the floor does not hold yet: the coupe's codes (its deck lid
- * is a quarter of the sedan's, and the morph that puts the deck there folds, so the codes
- * give way), the aspect growth of the SUV and the coupe */
-static const double REACHED_CODE_PCT = 3.0, REACHED_GROWTH = 2.5;
+/* the level reached where the floor does not hold yet: the aspect growth of the SUV and
+ * the coupe (a sedan's rear window and deck lid squeezed into an SUV's short rear slope
+ * or a fastback's deck of a tenth of the sedan's: the stretch bound keeps each element
+ * within a squeeze of 1 / 0.17, which a code of 1.5 % needs all of) */
+static const double REACHED_GROWTH = 2.2;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
@@ -330,11 +331,10 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
 /* The sedan template onto the four generated body styles, 4 frames each (clay and
  * dark, two seeds). Asserted for every frame: the silhouette floor (IoU, mean and
  * largest boundary distance), no inverted element, panels flat across the width stay
- * flat, no mirror or rotation. The element-quality floor (worst aspect ratio at most
- * 1.5 times the template's) holds for the sedan and the coupe, not yet for the
- * hatchback and the SUV; the code-placement floor (1.5 % of the length) does not yet
- * hold for every code. Where a floor does not hold, the level reached is asserted so a
- * regression shows (codes: sedan 3.5 %, others 16 %; aspect growth 5x) and the figures
+ * flat, no mirror or rotation, every code held (none eased) and within 1.5 % of the
+ * length of its true place. The element-quality floor (worst aspect ratio at most 1.5
+ * times the template's) holds for the sedan and the hatchback, not yet for the SUV and
+ * the coupe: there the level reached is asserted so a regression shows, and the figures
  * are printed: the issue stays open on them. */
 static void sedan_onto_four_styles(void **state)
 {
@@ -360,8 +360,7 @@ static void sedan_onto_four_styles(void **state)
                  * is inferred */
                 assert_int_equal(s.inferred, style == 1 || style == 2);
                 assert_int_equal(s.deck_inferred, style == 1 || style == 2);
-                if (style < 3) /* held where they were found (the coupe's give way) */
-                    assert_int_equal(c.fit.codes_eased, 0);
+                assert_int_equal(c.fit.codes_eased, 0); /* held where they were found */
                 worst_code[style] = fmax(worst_code[style], s.code_pct);
                 worst_growth[style] = fmax(worst_growth[style], s.aspect_after / s.aspect_before);
             }
@@ -370,9 +369,8 @@ static void sedan_onto_four_styles(void **state)
                       style_name[style], worst_code[style], worst_growth[style]);
     assert_true(worst_growth[0] <= 1.5); /* the floor: sedan, hatchback */
     assert_true(worst_growth[1] <= 1.5);
-    for (int style = 0; style < 3; style++)
-        assert_true(worst_code[style] <= 1.5); /* the floor: sedan, hatchback, SUV */
-    assert_true(worst_code[3] <= REACHED_CODE_PCT);
+    for (int style = 0; style < 4; style++)
+        assert_true(worst_code[style] <= 1.5); /* the floor */
     for (int style = 2; style < 4; style++)
         assert_true(worst_growth[style] <= REACHED_GROWTH);
     ctx_free(&c);
@@ -493,7 +491,7 @@ static void open_arches(void **state)
             }
         }
     print_message("open arches: worst code %.2f %% of length\n", worst_code);
-    assert_true(worst_code <= REACHED_CODE_PCT);
+    assert_true(worst_code <= 1.5);
     ctx_free(&w);
     ctx_free(&o);
 }
@@ -624,7 +622,7 @@ static void dffd_slides_along_the_target(void **state)
     for (int slide = 0; slide < 2; slide++) {
         mc_lattice L;
         assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
-        mc_dffd_params dp = {1e-3, 1e-10, 0, slide ? tan : NULL, 0.001, 0};
+        mc_dffd_params dp = {1e-3, 1e-10, 0, slide ? tan : NULL, 0.001, 0, NULL, 0};
         assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, slide ? &res_slide : &res_fixed), MC_OK);
         for (int q = 0; q < NP; q++) {
             double m[3];
@@ -668,7 +666,7 @@ static void dffd_slides_along_the_target(void **state)
             qd[2 * q + 1] = 0;
             qt[2 * q] = qt[2 * q + 1] = 0; /* held in both directions */
         }
-        mc_dffd_params dp = {1e-3, 1e-10, 0, qt, 0.01, c ? 1.0 : 0};
+        mc_dffd_params dp = {1e-3, 1e-10, 0, qt, 0.01, c ? 1.0 : 0, NULL, 0};
         double res;
         assert_int_equal(mc_dffd_solve(&L, qp, qd, NULL, NQ, &dp, &res), MC_OK);
         double p0[3] = {500, 650, 100}, px[3] = {510, 650, 100}, py[3] = {500, 660, 100}, m0[3], mx[3], my[3];
@@ -681,6 +679,72 @@ static void dffd_slides_along_the_target(void **state)
     }
     print_message("dffd: a square under a squeeze, aspect %.2f plain, %.2f near conformal\n", asp[0], asp[1]);
     assert_true(asp[1] < asp[0] - 0.1);
+}
+
+/* the smallest stretch t^T J t of the map over a fine grid of the box's middle and 12
+ * directions (J by central differences), and the smallest du'/du alone */
+static void map_stretch(const mc_lattice *L, double *dir_min, double *axis_min)
+{
+    *dir_min = *axis_min = INFINITY;
+    for (double y = 50; y <= 950; y += 12.5)
+        for (double x = 50; x <= 950; x += 12.5) {
+            const double h = 0.5;
+            double p[4][3] = {{x - h, y, 100}, {x + h, y, 100}, {x, y - h, 100}, {x, y + h, 100}}, m[4][3];
+            for (int k = 0; k < 4; k++)
+                mc_lattice_eval(L, p[k], m[k]);
+            double J[2][2] = {{(m[1][0] - m[0][0]) / (2 * h), (m[3][0] - m[2][0]) / (2 * h)},
+                              {(m[1][1] - m[0][1]) / (2 * h), (m[3][1] - m[2][1]) / (2 * h)}};
+            *axis_min = fmin(*axis_min, J[0][0]);
+            for (int d = 0; d < 12; d++) {
+                double a = M_PI * d / 12, tx = cos(a), ty = sin(a);
+                *dir_min = fmin(*dir_min, tx * (J[0][0] * tx + J[0][1] * ty) + ty * (J[1][0] * tx + J[1][1] * ty));
+            }
+        }
+}
+
+/* The stretch bound: two upright lines 200 apart pulled to 40 apart (a squeeze of 5)
+ * and a third line sheared across. Free, the map squeezes and shears the box past a
+ * stretch of 0.4; with min_stretch 0.4 its du'/du stays at least 0.4 everywhere (bounded
+ * through the control points, so between the samples too) and its stretch along every
+ * direction stays within a few percent of it; the points then miss their targets, as
+ * they must. Coupled (sliding) and plain solves alike. */
+static void dffd_stretch_is_bounded(void **state)
+{
+    (void)state;
+    const double origin[3] = {0, 0, 0}, axis[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, size[3] = {1000, 1000, 200};
+    enum { NP = 150 };
+    double pts[3 * NP], duv[2 * NP], tan[2 * NP];
+    for (int q = 0; q < NP; q++) {
+        int line = q / 50;
+        double t = (q % 50) / 49.0;
+        pts[3 * q] = line == 0 ? 400 : line == 1 ? 600 : 200 + 600 * t;
+        pts[3 * q + 1] = line < 2 ? 250 + 500 * t : 150;
+        pts[3 * q + 2] = 100;
+        duv[2 * q] = line == 0 ? 80 : line == 1 ? -80 : 0;
+        duv[2 * q + 1] = line == 2 ? 150 * (1 - t) : 0; /* the bottom line tilted: a shear */
+        tan[2 * q] = tan[2 * q + 1] = 0; /* held */
+    }
+    for (int coupled = 0; coupled < 2; coupled++) {
+        double dmin[2], amin[2], res[2];
+        for (int bound = 0; bound < 2; bound++) {
+            mc_lattice L;
+            assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+            mc_dffd_params dp = {1e-4, 1e-10, 0, coupled ? tan : NULL, 0.01, -1, NULL, bound ? 0.4 : 0};
+            assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res[bound]), MC_OK);
+            map_stretch(&L, &dmin[bound], &amin[bound]);
+            mc_lattice_free(&L);
+        }
+        print_message("dffd %s: smallest stretch free %.3f (du'/du %.3f, residual %.1f), bounded by 0.4 %.3f "
+                      "(du'/du %.3f, residual %.1f)\n",
+                      coupled ? "coupled" : "plain", dmin[0], amin[0], res[0], dmin[1], amin[1], res[1]);
+        assert_true(amin[0] < 0.3); /* free: squeezed past the bound */
+        assert_true(amin[1] >= 0.4 - 1e-6);
+        if (coupled) {
+            assert_true(dmin[0] < 0.3);
+            assert_true(dmin[1] >= 0.36); /* (twelve directions at the samples) */
+        }
+        assert_true(res[1] > res[0] + 10); /* the targets give way */
+    }
 }
 
 static void dffd_reaches_a_reachable_target(void **state)
@@ -713,7 +777,7 @@ static void dffd_reaches_a_reachable_target(void **state)
         duv[2 * q] = m[0] - p[0];
         duv[2 * q + 1] = m[1] - p[1];
     }
-    mc_dffd_params dp = {1e-10, 1e-12, 0, NULL, 0, 0};
+    mc_dffd_params dp = {1e-10, 1e-12, 0, NULL, 0, 0, NULL, 0};
     double res;
     assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res), MC_OK);
     assert_true(res < 1e-3);
@@ -828,6 +892,7 @@ int main(void)
         cmocka_unit_test(spline_through_a_circle),
         cmocka_unit_test(dffd_reaches_a_reachable_target),
         cmocka_unit_test(dffd_slides_along_the_target),
+        cmocka_unit_test(dffd_stretch_is_bounded),
         cmocka_unit_test(bad_input_is_refused),
         cmocka_unit_test(the_lattice_pair_is_the_fit),
         cmocka_unit_test(rigid_and_fixed_regions),
