@@ -41,28 +41,91 @@ static void point_metric(const double *t, double slide, double M[2][2])
     M[1][1] = 1 - k * ty * ty;
 }
 
-/* A stretch bound: sum_t co[t] x[idx[t]] >= h on the unknowns (at most 32 terms). */
-typedef struct stretch_bound {
-    int cnt, idx[32];
-    double co[32], h;
-} stretch_bound;
+/* The stretch bounds, each sum_t co[t] x[idx[t]] >= h on the unknowns: first the
+ * control differences (x[hi] - x[lo]) g >= -(1 - c), then STRETCH_DIRS directions at
+ * each sample point, t^T (J0 + sum_q grad N_q d_q) t >= c, their terms made when asked
+ * (a sample keeps its columns and their weights' gradients, not each direction's). */
+#define STRETCH_DIRS 12
 
-static double bound_slack(const stretch_bound *b, const double *x)
+typedef struct stretch_diff {
+    int lo, hi;
+    double g;
+} stretch_diff;
+
+typedef struct stretch_sample {
+    int cnt, cq[16];
+    double gx[16], gy[16], J0[2][2];
+} stretch_sample;
+
+typedef struct stretch_set {
+    int ndiff, nsamp, voff;
+    double c;
+    stretch_diff *diff;
+    stretch_sample *samp;
+    double dir[STRETCH_DIRS][2];
+} stretch_set;
+
+static int set_count(const stretch_set *bs)
 {
-    double s = 0;
-    for (int t = 0; t < b->cnt; t++)
-        s += b->co[t] * x[b->idx[t]];
-    return s - b->h;
+    return bs->ndiff + STRETCH_DIRS * bs->nsamp;
 }
 
-/* y = L^-1 g for the bound's g, L the lower Cholesky factor (column-major, D x D) */
-static void forward_bound(const double *Lf, int D, const stretch_bound *b, double *y)
+/* bound k's terms (at most 32) into idx, co; returns their count, its h to *h */
+static int bound_terms(const stretch_set *bs, int k, int *idx, double *co, double *h)
 {
+    if (k < bs->ndiff) {
+        const stretch_diff *df = bs->diff + k;
+        idx[0] = df->lo;
+        co[0] = -df->g;
+        idx[1] = df->hi;
+        co[1] = df->g;
+        *h = -(1 - bs->c);
+        return 2;
+    }
+    k -= bs->ndiff;
+    const stretch_sample *sp = bs->samp + k / STRETCH_DIRS;
+    double ta = bs->dir[k % STRETCH_DIRS][0], tb = bs->dir[k % STRETCH_DIRS][1];
+    for (int q = 0; q < sp->cnt; q++) {
+        idx[q] = sp->cq[q];
+        co[q] = ta * ta * sp->gx[q] + ta * tb * sp->gy[q];
+        idx[sp->cnt + q] = bs->voff + sp->cq[q];
+        co[sp->cnt + q] = ta * tb * sp->gx[q] + tb * tb * sp->gy[q];
+    }
+    *h = bs->c - (ta * ta * sp->J0[0][0] + ta * tb * (sp->J0[0][1] + sp->J0[1][0]) + tb * tb * sp->J0[1][1]);
+    return 2 * sp->cnt;
+}
+
+static double bound_slack(const stretch_set *bs, int k, const double *x)
+{
+    if (k < bs->ndiff) {
+        const stretch_diff *df = bs->diff + k;
+        return (x[df->hi] - x[df->lo]) * df->g + (1 - bs->c);
+    }
+    k -= bs->ndiff;
+    const stretch_sample *sp = bs->samp + k / STRETCH_DIRS;
+    double ta = bs->dir[k % STRETCH_DIRS][0], tb = bs->dir[k % STRETCH_DIRS][1];
+    /* t^T J t with J = J0 + the displacement's gradient */
+    double J[2][2] = {{sp->J0[0][0], sp->J0[0][1]}, {sp->J0[1][0], sp->J0[1][1]}};
+    for (int q = 0; q < sp->cnt; q++) {
+        double du = x[sp->cq[q]], dv = x[bs->voff + sp->cq[q]];
+        J[0][0] += sp->gx[q] * du;
+        J[0][1] += sp->gy[q] * du;
+        J[1][0] += sp->gx[q] * dv;
+        J[1][1] += sp->gy[q] * dv;
+    }
+    return ta * ta * J[0][0] + ta * tb * (J[0][1] + J[1][0]) + tb * tb * J[1][1] - bs->c;
+}
+
+/* y = L^-1 g for bound k's g, L the lower Cholesky factor (column-major, D x D) */
+static void forward_bound(const double *Lf, int D, const stretch_set *bs, int k, double *y)
+{
+    int idx[32], first = D;
+    double co[32], h;
+    int cnt = bound_terms(bs, k, idx, co, &h);
     memset(y, 0, (size_t)D * sizeof *y);
-    int first = D;
-    for (int t = 0; t < b->cnt; t++) {
-        y[b->idx[t]] += b->co[t];
-        first = b->idx[t] < first ? b->idx[t] : first;
+    for (int t = 0; t < cnt; t++) {
+        y[idx[t]] += co[t];
+        first = idx[t] < first ? idx[t] : first;
     }
     for (int c = first; c < D; c++) {
         if (y[c] == 0)
@@ -119,42 +182,61 @@ static int chol_lower(const double *S, double *C, int nw, int ld, int from)
  * -t r, r = S^-1 Y^T y. Returns the number of active bounds, or -1 when out of memory.
  * It stops at cap active bounds or after a bounded number of steps, leaving the last
  * iterate (the bounds then hold but for those left). */
-static int solve_bounded(const double *Lf, int D, double *d, const stretch_bound *bd, int nb)
+static int solve_bounded(const double *Lf, int D, double *d, const stretch_set *bs)
 {
+    const int nb = set_count(bs);
     const double tol = 1e-6; /* (the bounds are on stretches: dimensionless) */
     int any = 0;
     for (int k = 0; k < nb && !any; k++)
-        any = bound_slack(bd + k, d) < -tol;
+        any = bound_slack(bs, k, d) < -tol;
     if (!any)
         return 0;
-    const int cap = nb < 256 ? nb : 256;
+    const int cap = nb < 256 ? nb : 256, max_steps = 2 * cap;
     double *Y = malloc((size_t)(cap + 1) * D * sizeof *Y), *S = malloc((size_t)cap * cap * sizeof *S);
     double *C = malloc((size_t)cap * cap * sizeof *C), *u = malloc((size_t)cap * sizeof *u);
     double *w = malloc((size_t)cap * sizeof *w), *r = malloc((size_t)cap * sizeof *r);
     double *z = malloc((size_t)D * sizeof *z);
     int *act = malloc((size_t)cap * sizeof *act);
     unsigned char *in = calloc((size_t)nb, 1);
-    int nw = 0, mem = Y && S && C && u && w && r && z && act && in;
-    for (int steps = 0; mem && steps < 2 * cap;) {
+    int *cand = malloc((size_t)nb * sizeof *cand), nc = 0;
+    int nw = 0, mem = Y && S && C && u && w && r && z && act && in && cand;
+    /* the candidates: bounds within NEAR of holding as equalities. Only they are searched
+     * for the most violated; when none of them is, all are, and those near then join the
+     * candidates (a step moves the map only so far: most bounds never come near) */
+    const double NEAR = 0.25;
+    for (int k = 0; mem && k < nb; k++)
+        if (bound_slack(bs, k, d) < NEAR)
+            cand[nc++] = k;
+    for (int steps = 0; mem && steps < max_steps;) {
         /* the most violated bound joins */
         int p = -1;
         double worst = -tol;
-        for (int k = 0; k < nb; k++)
-            if (!in[k]) {
-                double sl = bound_slack(bd + k, d);
+        for (int pass = 0; pass < 2 && p < 0; pass++) {
+            if (pass == 1) { /* none among the candidates: all of them, the near ones kept */
+                nc = 0;
+                for (int k = 0; k < nb; k++)
+                    if (bound_slack(bs, k, d) < NEAR)
+                        cand[nc++] = k;
+            }
+            for (int a = 0; a < nc; a++) {
+                int k = cand[a];
+                if (in[k])
+                    continue;
+                double sl = bound_slack(bs, k, d);
                 if (sl < worst) {
                     worst = sl;
                     p = k;
                 }
             }
+        }
         if (p < 0 || nw == cap)
             break;
         double *y = Y + (size_t)nw * D, up = 0; /* (the slot after the active ones) */
-        forward_bound(Lf, D, bd + p, y);
+        forward_bound(Lf, D, bs, p, y);
         double yy = 0;
         for (int q = 0; q < D; q++)
             yy += y[q] * y[q];
-        for (; steps < 2 * cap; steps++) {
+        for (; steps < max_steps; steps++) {
             /* w = Y^T y, v = C^-1 w (into r), r = C^-T v; z~ = y - Y r */
             for (int a = 0; a < nw; a++) {
                 const double *ya = Y + (size_t)a * D;
@@ -187,10 +269,10 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_bound
                     drop = a;
                 }
             /* the full step: the newcomer met (none when it depends on the active set) */
-            double t2 = npz > 1e-12 * yy ? -bound_slack(bd + p, d) / npz : INFINITY;
+            double t2 = npz > 1e-12 * yy ? -bound_slack(bs, p, d) / npz : INFINITY;
             double t = fmin(t1, t2);
             if (!isfinite(t)) {
-                steps = 2 * cap; /* (no way to meet it: leave the iterate as it is) */
+                steps = max_steps; /* (no way to meet it: leave the iterate as it is) */
                 break;
             }
             if (isfinite(t2)) {
@@ -242,7 +324,7 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_bound
             memmove(Y + (size_t)nw * D, y, (size_t)D * sizeof *Y);
             y = Y + (size_t)nw * D;
             if (chol_lower(S, C, nw, cap, drop)) {
-                steps = 2 * cap;
+                steps = max_steps;
                 break;
             }
         }
@@ -256,11 +338,9 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_bound
     free(z);
     free(act);
     free(in);
+    free(cand);
     return mem ? nw : -1;
 }
-
-/* directions of the stretch bound at each sample point, over half a turn */
-#define STRETCH_DIRS 12
 
 /* sample points of the stretch bound along axis a: three per span */
 static int stretch_samples(const mc_lattice *L, int a)
@@ -282,23 +362,38 @@ static void basis_and_slope(mc_basis basis, int count, double x, double *w, doub
         dw[i] = (wh[i] - wl[i]) / (hi - lo);
 }
 
-/* The bounds on a lattice's stretch. Along each row of control columns the u
- * difference of neighbours stays at least c times the current one, and likewise v along
- * each column: the map's du'/du and dv'/dv are blends of these differences, so they are
- * bounded everywhere. With both blocks coupled, also at sample points (three per span
- * and axis) the map's stretch t^T J t along STRETCH_DIRS directions over half a turn,
- * J its in-plane Jacobian there: the shear that squeezes a sloped panel is bounded too
- * (15 degrees apart: between two of them the stretch falls short of c by at most 1.8 %
- * of the difference of the two principal stretches). u unknowns at [0, N), v at [voff, voff + N). bd
- * holds (l - 1) m + l (m - 1) + STRETCH_DIRS * the samples. Returns the count, or -1 when
- * out of memory. */
-static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, stretch_bound *bd)
+/* The bounds on a lattice's stretch (see stretch_set). Along each row of control
+ * columns the u difference of neighbours stays at least c times the current one, and
+ * likewise v along each column: the map's du'/du and dv'/dv are blends of these
+ * differences, so they are bounded everywhere. With both blocks coupled, also at
+ * sample points (three per span and axis) the map's stretch t^T J t along STRETCH_DIRS
+ * directions over half a turn, J its in-plane Jacobian there: the shear that squeezes a
+ * sloped panel is bounded too (15 degrees apart: between two of them the stretch falls
+ * short of c by at most 1.8 % of the difference of the two principal stretches). u
+ * unknowns at [0, N), v at [voff, voff + N); axes: 1 the u differences, 2 the v ones, 3
+ * both. Returns 0, or -1 when out of memory (free with set_free). */
+static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, int axes, stretch_set *bs)
 {
     const int l = L->l, m = L->m, N = l * m;
-    int nb = 0;
+    int ns = coupled ? stretch_samples(L, 0) : 0, nt = coupled ? stretch_samples(L, 1) : 0;
+    memset(bs, 0, sizeof *bs);
+    bs->c = c;
+    bs->voff = voff;
+    for (int k = 0; k < STRETCH_DIRS; k++) {
+        double ang = k * 3.141592653589793 / STRETCH_DIRS;
+        bs->dir[k][0] = cos(ang);
+        bs->dir[k][1] = sin(ang);
+    }
     double (*pc)[2] = malloc((size_t)N * sizeof *pc); /* the control columns in (u, v) */
-    if (!pc)
+    bs->diff = malloc((size_t)2 * N * sizeof *bs->diff);
+    bs->samp = ns > 0 && nt > 0 ? malloc((size_t)ns * nt * sizeof *bs->samp) : NULL;
+    double *wsx = malloc(((size_t)ns * 2 * l + 1) * sizeof *wsx), *wty = malloc(((size_t)nt * 2 * m + 1) * sizeof *wty);
+    if (!pc || !bs->diff || (ns > 0 && nt > 0 && !bs->samp) || !wsx || !wty) {
+        free(pc);
+        free(wsx);
+        free(wty);
         return -1;
+    }
     for (int q = 0; q < N; q++)
         for (int a = 0; a < 2; a++) {
             const double *p = L->ctrl + 3 * (size_t)q;
@@ -307,55 +402,51 @@ static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, 
     for (int j = 0; j < m; j++)
         for (int i = 0; i < l; i++) {
             int q = j * l + i;
-            if (i + 1 < l && pc[q + 1][0] > pc[q][0]) {
-                double g = pc[q + 1][0] - pc[q][0];
-                bd[nb++] = (stretch_bound){2, {q, q + 1}, {-1 / g, 1 / g}, -(1 - c)};
-            }
-            if (j + 1 < m && pc[q + l][1] > pc[q][1]) {
-                double g = pc[q + l][1] - pc[q][1];
-                bd[nb++] = (stretch_bound){2, {voff + q, voff + q + l}, {-1 / g, 1 / g}, -(1 - c)};
-            }
+            if ((axes & 1) && i + 1 < l && pc[q + 1][0] > pc[q][0])
+                bs->diff[bs->ndiff++] = (stretch_diff){q, q + 1, 1 / (pc[q + 1][0] - pc[q][0])};
+            if ((axes & 2) && j + 1 < m && pc[q + l][1] > pc[q][1])
+                bs->diff[bs->ndiff++] = (stretch_diff){voff + q, voff + q + l, 1 / (pc[q + l][1] - pc[q][1])};
         }
-    int ns = stretch_samples(L, 0), nt = stretch_samples(L, 1);
-    for (int sj = 0; coupled && sj < nt; sj++)
+    /* the basis and its slope at the sample parameters, per axis */
+    for (int si = 0; si < ns; si++)
+        basis_and_slope(L->basis, l, (si + 0.5) / ns, wsx + (size_t)si * 2 * l, wsx + (size_t)si * 2 * l + l);
+    for (int sj = 0; sj < nt; sj++)
+        basis_and_slope(L->basis, m, (sj + 0.5) / nt, wty + (size_t)sj * 2 * m, wty + (size_t)sj * 2 * m + m);
+    for (int sj = 0; sj < nt; sj++)
         for (int si = 0; si < ns; si++) {
-            double ws[64], dws[64], wt[64], dwt[64];
-            basis_and_slope(L->basis, l, (si + 0.5) / ns, ws, dws);
-            basis_and_slope(L->basis, m, (sj + 0.5) / nt, wt, dwt);
+            const double *ws = wsx + (size_t)si * 2 * l, *dws = ws + l, *wt = wty + (size_t)sj * 2 * m, *dwt = wt + m;
+            stretch_sample *sp = bs->samp + bs->nsamp++;
             /* the columns that act here (at most 4 x 4) and the gradient of each's weight */
-            int cq[16], cnt = 0;
-            double gx[16], gy[16];
-            for (int j = 0; j < m; j++)
+            sp->cnt = 0;
+            for (int j = 0; j < m; j++) {
+                if (wt[j] == 0 && dwt[j] == 0)
+                    continue;
                 for (int i = 0; i < l; i++) {
                     double a = dws[i] * wt[j] / L->size[0], b = ws[i] * dwt[j] / L->size[1];
-                    if ((a == 0 && b == 0) || cnt == 16)
+                    if ((a == 0 && b == 0) || sp->cnt == 16)
                         continue;
-                    cq[cnt] = j * l + i;
-                    gx[cnt] = a;
-                    gy[cnt++] = b;
+                    sp->cq[sp->cnt] = j * l + i;
+                    sp->gx[sp->cnt] = a;
+                    sp->gy[sp->cnt++] = b;
                 }
-            double J0[2][2] = {{0, 0}, {0, 0}};
-            for (int k = 0; k < cnt; k++)
-                for (int a = 0; a < 2; a++) {
-                    J0[a][0] += gx[k] * pc[cq[k]][a];
-                    J0[a][1] += gy[k] * pc[cq[k]][a];
-                }
-            for (int dir = 0; dir < STRETCH_DIRS; dir++) {
-                double ang = dir * 3.141592653589793 / STRETCH_DIRS, ta = cos(ang), tb = sin(ang);
-                stretch_bound *bb = bd + nb++;
-                bb->cnt = 2 * cnt;
-                /* t^T (J0 + grad d) t >= c */
-                for (int k = 0; k < cnt; k++) {
-                    bb->idx[k] = cq[k];
-                    bb->co[k] = ta * ta * gx[k] + ta * tb * gy[k];
-                    bb->idx[cnt + k] = voff + cq[k];
-                    bb->co[cnt + k] = ta * tb * gx[k] + tb * tb * gy[k];
-                }
-                bb->h = c - (ta * ta * J0[0][0] + ta * tb * (J0[0][1] + J0[1][0]) + tb * tb * J0[1][1]);
             }
+            memset(sp->J0, 0, sizeof sp->J0);
+            for (int k = 0; k < sp->cnt; k++)
+                for (int a = 0; a < 2; a++) {
+                    sp->J0[a][0] += sp->gx[k] * pc[sp->cq[k]][a];
+                    sp->J0[a][1] += sp->gy[k] * pc[sp->cq[k]][a];
+                }
         }
     free(pc);
-    return nb;
+    free(wsx);
+    free(wty);
+    return 0;
+}
+
+static void set_free(stretch_set *bs)
+{
+    free(bs->diff);
+    free(bs->samp);
 }
 
 mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_duv, const unsigned char *fixed,
@@ -490,26 +581,22 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
     /* the stretch bounds, on the factor dposv left in A */
     double cmin = params && params->min_stretch > 0 ? fmin(params->min_stretch, 1) : 0;
     if (info == 0 && cmin > 0) {
-        size_t cap = (size_t)2 * N + STRETCH_DIRS * (size_t)stretch_samples(L, 0) * (size_t)stretch_samples(L, 1);
-        stretch_bound *bd = malloc(cap * sizeof *bd);
-        int nb = bd ? stretch_bounds(L, cmin, coupled, coupled ? N : 0, bd) : -1, got = nb;
-        if (nb >= 0 && coupled) {
-            got = solve_bounded(A, D, B, bd, nb);
-        } else if (nb >= 0) {
-            /* u and v apart, on the same factor: the u bounds act on the first column */
-            int nu = 0;
-            for (int k = 0; k < nb; k++)
-                if (bd[k].cnt == 2 && bd[k].idx[0] == bd[k].idx[1] - 1)
-                    bd[nu++] = bd[k];
-            got = solve_bounded(A, D, cols, bd, nu);
-            nu = 0;
-            for (int k = 0; k < nb; k++)
-                if (bd[k].cnt == 2 && bd[k].idx[0] != bd[k].idx[1] - 1)
-                    bd[nu++] = bd[k];
-            if (got >= 0)
-                got = solve_bounded(A, D, cols + N, bd, nu);
+        stretch_set bs;
+        int got = 0;
+        if (coupled) {
+            got = stretch_bounds(L, cmin, 1, N, 3, &bs);
+            if (!got)
+                got = solve_bounded(A, D, B, &bs);
+            set_free(&bs);
+        } else {
+            /* u and v apart, on the same factor: the u differences act on the first column */
+            for (int ax = 0; ax < 2 && got >= 0; ax++) {
+                got = stretch_bounds(L, cmin, 0, 0, ax + 1, &bs);
+                if (!got)
+                    got = solve_bounded(A, D, cols + (size_t)ax * N, &bs);
+                set_free(&bs);
+            }
         }
-        free(bd);
         if (got < 0) {
             free(cols);
             st = MC_ERR_NOMEM;
