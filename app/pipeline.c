@@ -277,14 +277,19 @@ mc_status mc_pipeline_frame(mc_pipeline *p, const mc_image *im, const char *name
     }
     p->ms_fit = mc_now_ms() - t1;
     double miss = p->fit.length > 0 ? 100 * p->fit.residual / p->fit.length : 0;
-    p->fit_missed = st == MC_OK && miss > MC_PIPELINE_MISSED_PCT;
+    /* (a missed contour is said first, folded or not: it is why the morph is no good) */
+    p->fit_missed = (st == MC_OK || st == MC_ERR_NUMERIC) && p->fit.frames && miss > MC_PIPELINE_MISSED_PCT;
     if (p->fit_missed) {
+        char folds[64] = "";
+        if (st == MC_ERR_NUMERIC)
+            snprintf(folds, sizeof folds, ", and it folds %d element%s", p->fit.inverted,
+                     p->fit.inverted == 1 ? "" : "s");
         st = MC_ERR_NUMERIC;
         snprintf(msg, cap,
-                 "%s: the morphed profile misses the contour by up to %.1f %% of the length (more than %.0f %%): "
+                 "%s: the morphed profile misses the contour by up to %.1f %% of the length (more than %.0f %%)%s: "
                  "the contour is not (only) the object's, or the template is not its kind; the result is not "
                  "exported (see overlay.png and report.json)",
-                 name, miss, MC_PIPELINE_MISSED_PCT);
+                 name, miss, MC_PIPELINE_MISSED_PCT, folds);
     }
     p->fit_status = st;
     if (st == MC_ERR_NUMERIC && !p->fit_missed)
