@@ -374,8 +374,11 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
      * points free to slide a little along the contour, then as freely as the rest, then
      * with ten, a hundred and a thousand times the smoothness. The codes give way first,
      * then the contour: a smoother map that misses the contour by more is better than a
-     * folded mesh */
+     * folded mesh. Before all that, a map 35 times smoother is tried (the squeeze of a
+     * short segment spread wider, elements kept better): it stands when it is sound and
+     * misses the contour by at most 1 % of the length */
     double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 2e-3;
+    const double smooth_first = p.dffd.smooth > 0 ? smooth0 : 35 * smooth0;
     /* CB1's points between the feature points slide along CB1: the codes land where
      * they were found, and a segment that is shorter or longer than the template's is
      * squeezed or stretched as smoothly as the lattice can, not point for point */
@@ -405,17 +408,17 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             pw[a] = cw;
     p.dffd.weight = pw;
     if (p.dffd.min_stretch == 0)
-        p.dffd.min_stretch = 0.17;
+        p.dffd.min_stretch = 0.15;
     if (!(p.dffd.slide >= 1))
         p.dffd.tangent = tg;
     fit->smooth_used = smooth0;
     double t4 = t3, t5 = t3, t6 = t3;
-    for (int attempt = 0; attempt < 6; attempt++) {
+    for (int attempt = smooth_first > smooth0 ? -1 : 0; attempt < 6; attempt++) {
         /* the first fallbacks let the feature points slide too, a little, then as much
          * as the rest: the codes give way before the contour does */
-        p.dffd.smooth = smooth0 * pow(10, attempt > 2 ? attempt - 2 : 0);
+        p.dffd.smooth = attempt < 0 ? smooth_first : smooth0 * pow(10, attempt > 2 ? attempt - 2 : 0);
         fit->smooth_used = p.dffd.smooth;
-        fit->codes_eased = p.dffd.tangent ? (attempt < 2 ? attempt : 2) : 0;
+        fit->codes_eased = p.dffd.tangent ? (attempt < 2 ? (attempt > 0 ? attempt : 0) : 2) : 0;
         if ((attempt == 1 || attempt == 2) && p.dffd.tangent) {
             double sl = p.dffd.slide > 0 ? p.dffd.slide : 0.01, w = attempt == 1 ? 0.1 : sl;
             double len = sqrt((1 - w) / (1 - sl)); /* the metric along the tangent: 1 - (1 - sl) len^2 = w */
@@ -440,6 +443,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             }
         st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
         t4 = mc__now_ms();
+        if (!st && attempt < 0 && fit->residual > 0.01 * fit->length)
+            continue; /* the smoother map misses the contour: no need to morph by it */
         if (!st) {
             /* every body node by the FFD; fixed nodes stay; wheels move with their centres */
             double *X = fit->morphed.xyz;
@@ -522,7 +527,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
          * too: a mesh that CAE cannot use is worth less than a code a little off */
         int spoilt = (attempt < 2 && qa->error > qb->error + qa->count / 100) || qa->max_aspect > 3.5 * qb->max_aspect;
         if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect &&
-            !spoilt)
+            !spoilt && (attempt >= 0 || fit->residual <= 0.01 * fit->length))
             break;
     }
     free_work(img, al, pts, duv, fx);

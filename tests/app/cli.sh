@@ -176,7 +176,7 @@ if [ -d "$DATA/car_photos" ]; then
   validate run_hummer/model.glb
   validate run_tesla/model.glb
   # the RAV4 (a tall rear on a short slope): the free DFFD folded 42 elements there; under
-  # the stretch bound no element is squeezed past 1 / 0.17, and the morph exports
+  # the stretch bound no element is squeezed past 1 / 0.15, and the morph exports
   "$M" run --template sedan --image "$DATA/car_photos/pk_2026_Toyota_RAV4.png" -o run_rav4 >rav4.out 2>&1; rc=$?
   check "run on the RAV4: exit 0, nothing inverted (the stretch bound)" sh -c '[ "$0" = 0 ] &&
     grep -q ", 0 inverted by the morph" rav4.out && [ -s run_rav4/model.glb ]' "$rc"

@@ -115,7 +115,7 @@ mc_status mc_cb1_build(const mc_template_profile *prof, const double *xy, size_t
 
 /** DFFD options; zero fields take the defaults. */
 typedef struct mc_dffd_params {
-    double smooth;       /* [1e-3; the fit starts from 2e-3] weight of the thin-plate regulariser on
+    double smooth;       /* [1e-3; the fit starts from 7e-2] weight of the thin-plate regulariser on
                             the control displacements, relative to the constraints' */
     double ridge;        /* [1e-8] minimum-norm term */
     double fixed_weight; /* [100] weight of a fixed point's constraint relative to a target's */
@@ -130,7 +130,7 @@ typedef struct mc_dffd_params {
                               in one direction go unresisted */
     const double *weight;  /* NULL, or one weight per point (a fixed point's is then times
                               fixed_weight) */
-    double min_stretch;    /* [0: none; the fit's default 0.17, negative for none] lower bound c on
+    double min_stretch;    /* [0: none; the fit's default 0.15, negative for none] lower bound c on
                               the map's in-plane stretch: du'/du and dv'/dv at least c everywhere
                               in the box (bounded through the control points' differences), and
                               t^T J t >= c along twelve directions at three sample points per span

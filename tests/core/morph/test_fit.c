@@ -21,8 +21,8 @@
 /* the level reached where the floor does not hold yet: the aspect growth of the SUV and
  * the coupe (a sedan's rear window and deck lid squeezed into an SUV's short rear slope
  * or a fastback's deck of a tenth of the sedan's: the stretch bound keeps each element
- * within a squeeze of 1 / 0.17, which a code of 1.5 % needs all of) */
-static const double REACHED_GROWTH = 2.2;
+ * within a squeeze of 1 / 0.15, which a code of 1.5 % needs all of) */
+static const double REACHED_GROWTH = 2.1;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
