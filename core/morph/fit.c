@@ -527,7 +527,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
          * too: a mesh that CAE cannot use is worth less than a code a little off */
         int spoilt = (attempt < 2 && qa->error > qb->error + qa->count / 100) || qa->max_aspect > 3.5 * qb->max_aspect;
         if (qa->inverted + qa->collapsed <= qb->inverted + qb->collapsed && qa->max_aspect <= 20 * qb->max_aspect &&
-            !spoilt && (attempt >= 0 || fit->residual <= 0.01 * fit->length))
+            !spoilt)
             break;
     }
     free_work(img, al, pts, duv, fx);
