@@ -192,14 +192,15 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_set *
     if (!any)
         return 0;
     const int cap = nb < 256 ? nb : 256, max_steps = 2 * cap;
-    double *Y = malloc((size_t)(cap + 1) * D * sizeof *Y), *S = malloc((size_t)cap * cap * sizeof *S);
+    double *Y = malloc((size_t)cap * D * sizeof *Y), *S = malloc((size_t)cap * cap * sizeof *S);
     double *C = malloc((size_t)cap * cap * sizeof *C), *u = malloc((size_t)cap * sizeof *u);
-    double *w = malloc((size_t)cap * sizeof *w), *r = malloc((size_t)cap * sizeof *r);
+    double *w = malloc((size_t)cap * sizeof *w), *v = malloc((size_t)cap * sizeof *v);
+    double *r = malloc((size_t)cap * sizeof *r);
     double *z = malloc((size_t)D * sizeof *z);
     int *act = malloc((size_t)cap * sizeof *act);
     unsigned char *in = calloc((size_t)nb, 1);
     int *cand = malloc((size_t)nb * sizeof *cand), nc = 0;
-    int nw = 0, mem = Y && S && C && u && w && r && z && act && in && cand;
+    int nw = 0, mem = Y && S && C && u && w && v && r && z && act && in && cand;
     /* the candidates: bounds within NEAR of holding as equalities. Only they are searched
      * for the most violated; when none of them is, all are, and those near then join the
      * candidates (a step moves the map only so far: most bounds never come near) */
@@ -237,7 +238,7 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_set *
         for (int q = 0; q < D; q++)
             yy += y[q] * y[q];
         for (; steps < max_steps; steps++) {
-            /* w = Y^T y, v = C^-1 w (into r), r = C^-T v; z~ = y - Y r */
+            /* w = Y^T y, v = C^-1 w, r = C^-T v; z~ = y - Y r */
             for (int a = 0; a < nw; a++) {
                 const double *ya = Y + (size_t)a * D;
                 double sum = 0;
@@ -249,13 +250,13 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_set *
             for (int a = 0; a < nw; a++) {
                 double sum = w[a];
                 for (int c = 0; c < a; c++)
-                    sum -= C[(size_t)a * cap + c] * r[c];
-                r[a] = sum / C[(size_t)a * cap + a];
-                vv += r[a] * r[a];
+                    sum -= C[(size_t)a * cap + c] * v[c];
+                v[a] = sum / C[(size_t)a * cap + a];
+                vv += v[a] * v[a];
             }
             double npz = yy - vv; /* g^T z: what the step gains on the newcomer */
             for (int a = nw - 1; a >= 0; a--) {
-                double sum = r[a];
+                double sum = v[a];
                 for (int c = a + 1; c < nw; c++)
                     sum -= C[(size_t)c * cap + a] * r[c];
                 r[a] = sum / C[(size_t)a * cap + a];
@@ -290,13 +291,10 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_set *
                 u[a] -= t * r[a];
             up += t;
             if (t == t2) {
-                /* the newcomer joins: S and C grow by a row */
+                /* the newcomer joins: S and C grow by a row (C's new row is v) */
                 for (int a = 0; a < nw; a++) {
                     S[(size_t)nw * cap + a] = S[(size_t)a * cap + nw] = w[a];
-                    double sum = w[a];
-                    for (int c = 0; c < a; c++)
-                        sum -= C[(size_t)a * cap + c] * C[(size_t)nw * cap + c];
-                    C[(size_t)nw * cap + a] = sum / C[(size_t)a * cap + a];
+                    C[(size_t)nw * cap + a] = v[a];
                 }
                 S[(size_t)nw * cap + nw] = yy;
                 C[(size_t)nw * cap + nw] = sqrt(npz);
@@ -334,6 +332,7 @@ static int solve_bounded(const double *Lf, int D, double *d, const stretch_set *
     free(C);
     free(u);
     free(w);
+    free(v);
     free(r);
     free(z);
     free(act);

@@ -278,13 +278,14 @@ static void cb1_tangent(const double *cb1, size_t NP, size_t q, double len, doub
 }
 
 /* the fit's per-frame work buffers */
-static void free_work(double *img, double *al, double *pts, double *duv, unsigned char *fx)
+static void free_work(double *img, double *al, double *pts, double *duv, unsigned char *fx, double *pw)
 {
     free(img);
     free(al);
     free(pts);
     free(duv);
     free(fx);
+    free(pw);
 }
 
 mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_params *params)
@@ -336,8 +337,9 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     /* duv holds the targets, then the points' tangents */
     double *pts = malloc(3 * (NP + nfix_used) * sizeof *pts), *duv = malloc(4 * (NP + nfix_used) * sizeof *duv);
     unsigned char *fx = calloc(NP + nfix_used, 1);
-    if (!img || !al || !pts || !duv || !fx) {
-        free_work(img, al, pts, duv, fx);
+    double *pw = malloc((NP + nfix_used) * sizeof *pw); /* the points' weights in the DFFD */
+    if (!img || !al || !pts || !duv || !fx || !pw) {
+        free_work(img, al, pts, duv, fx, pw);
         return MC_ERR_NOMEM;
     }
     for (size_t i = 0; i < n; i++)
@@ -360,7 +362,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
                     fit->wheel_rms[w] > 0.2 * fit->wheel_radius[w] && fit->wheel_rise[w] > 0.3 * fit->wheel_radius[w];
             }
         if (seen && open) {
-            free_work(img, al, pts, duv, fx);
+            free_work(img, al, pts, duv, fx, pw);
             fit->ms_align = t1 - t0;
             fit->ms_features = t2 - t1;
             fit->ms_cb1 = t3 - t2;
@@ -395,11 +397,6 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
      * is bounded below, so no element is squeezed past 1 / min_stretch along any
      * direction and the lattice cannot fold (where the two conflict, a code gives way a
      * little before an element is crushed) */
-    double *pw = malloc((NP + nfix_used) * sizeof *pw);
-    if (!pw) {
-        free_work(img, al, pts, duv, fx);
-        return MC_ERR_NOMEM;
-    }
     double cw = p.code_weight > 0 ? p.code_weight : 2;
     for (size_t q = 0; q < NP + nfix_used; q++)
         pw[q] = 1;
@@ -530,8 +527,7 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             !spoilt)
             break;
     }
-    free_work(img, al, pts, duv, fx);
-    free(pw);
+    free_work(img, al, pts, duv, fx, pw);
     fit->ms_align = t1 - t0;
     fit->ms_features = t2 - t1;
     fit->ms_cb1 = t3 - t2;
