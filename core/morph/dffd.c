@@ -46,6 +46,10 @@ static void point_metric(const double *t, double slide, double M[2][2])
  * each sample point, t^T (J0 + sum_q grad N_q d_q) t >= c, their terms made when asked
  * (a sample keeps its columns and their weights' gradients, not each direction's). */
 #define STRETCH_DIRS 12
+/* a shape bound's floor on the stretch along an element's diagonals, relative to the
+ * mean of its two edges' (a simple shear by g gives 1 - g / 2 along one of them: 0.5
+ * keeps g within 1, so a right corner closes to 45 degrees at most) */
+#define SHEAR_FLOOR 0.5
 
 typedef struct stretch_diff {
     int lo, hi;
@@ -57,20 +61,64 @@ typedef struct stretch_sample {
     double gx[16], gy[16], J0[2][2];
 } stretch_sample;
 
+/* sum_i f_i u_i^T J v_i >= 0 at a sample (three terms) */
+typedef struct shape_bound {
+    const stretch_sample *s; /* (shared by the four bounds of one shape) */
+    double u[3][2], v[3][2], f[3];
+} shape_bound;
+
 typedef struct stretch_set {
-    int ndiff, nsamp, voff;
+    int ndiff, nsamp, nshape, voff;
     double c;
     stretch_diff *diff;
     stretch_sample *samp;
+    shape_bound *shape; /* after the directions: the elements' shape (see shape_set) */
+    stretch_sample *shsamp; /* their samples, one per shape */
     double dir[STRETCH_DIRS][2];
 } stretch_set;
 
 static int set_count(const stretch_set *bs)
 {
-    return bs->ndiff + STRETCH_DIRS * bs->nsamp;
+    return bs->ndiff + STRETCH_DIRS * bs->nsamp + bs->nshape;
 }
 
-/* bound k's terms (at most 32) into idx, co; returns their count, its h to *h */
+/* u^T J v's terms for one sample, times f, added into co (2 cnt, cleared by the
+ * caller), the unknowns into idx */
+static void stretch_terms(const stretch_sample *sp, int voff, const double *u, const double *v, double f, int *idx,
+                          double *co)
+{
+    for (int q = 0; q < sp->cnt; q++) {
+        double g = v[0] * sp->gx[q] + v[1] * sp->gy[q];
+        idx[q] = sp->cq[q];
+        co[q] += f * u[0] * g;
+        idx[sp->cnt + q] = voff + sp->cq[q];
+        co[sp->cnt + q] += f * u[1] * g;
+    }
+}
+
+/* u^T J v at a sample, J = J0 + the displacement's gradient (none for x NULL) */
+static double stretch_at(const stretch_sample *sp, int voff, const double *u, const double *v, const double *x)
+{
+    double J[2][2] = {{sp->J0[0][0], sp->J0[0][1]}, {sp->J0[1][0], sp->J0[1][1]}};
+    if (x)
+        for (int q = 0; q < sp->cnt; q++) {
+            double du = x[sp->cq[q]], dv = x[voff + sp->cq[q]];
+            J[0][0] += sp->gx[q] * du;
+            J[0][1] += sp->gy[q] * du;
+            J[1][0] += sp->gx[q] * dv;
+            J[1][1] += sp->gy[q] * dv;
+        }
+    return u[0] * (J[0][0] * v[0] + J[0][1] * v[1]) + u[1] * (J[1][0] * v[0] + J[1][1] * v[1]);
+}
+
+static double shape_value(const shape_bound *sb, int voff, const double *x)
+{
+    double v = 0;
+    for (int t = 0; t < 3; t++)
+        v += sb->f[t] * stretch_at(sb->s, voff, sb->u[t], sb->v[t], x);
+    return v;
+}
+
 static int bound_terms(const stretch_set *bs, int k, int *idx, double *co, double *h)
 {
     if (k < bs->ndiff) {
@@ -83,6 +131,14 @@ static int bound_terms(const stretch_set *bs, int k, int *idx, double *co, doubl
         return 2;
     }
     k -= bs->ndiff;
+    if (k >= STRETCH_DIRS * bs->nsamp) {
+        const shape_bound *sb = bs->shape + (k - STRETCH_DIRS * bs->nsamp);
+        memset(co, 0, 2 * (size_t)sb->s->cnt * sizeof *co);
+        for (int t = 0; t < 3; t++)
+            stretch_terms(sb->s, bs->voff, sb->u[t], sb->v[t], sb->f[t], idx, co);
+        *h = -shape_value(sb, bs->voff, NULL);
+        return 2 * sb->s->cnt;
+    }
     const stretch_sample *sp = bs->samp + k / STRETCH_DIRS;
     double ta = bs->dir[k % STRETCH_DIRS][0], tb = bs->dir[k % STRETCH_DIRS][1];
     for (int q = 0; q < sp->cnt; q++) {
@@ -102,6 +158,9 @@ static double bound_slack(const stretch_set *bs, int k, const double *x)
         return (x[df->hi] - x[df->lo]) * df->g + (1 - bs->c);
     }
     k -= bs->ndiff;
+    if (k >= STRETCH_DIRS * bs->nsamp) {
+        return shape_value(bs->shape + (k - STRETCH_DIRS * bs->nsamp), bs->voff, x);
+    }
     const stretch_sample *sp = bs->samp + k / STRETCH_DIRS;
     double ta = bs->dir[k % STRETCH_DIRS][0], tb = bs->dir[k % STRETCH_DIRS][1];
     /* t^T J t with J = J0 + the displacement's gradient */
@@ -116,7 +175,9 @@ static double bound_slack(const stretch_set *bs, int k, const double *x)
     return ta * ta * J[0][0] + ta * tb * (J[0][1] + J[1][0]) + tb * tb * J[1][1] - bs->c;
 }
 
-/* y = L^-1 g for bound k's g, L the lower Cholesky factor (column-major, D x D) */
+/* y = L^-1 g for bound k's g, L the lower Cholesky factor (column-major, D x D): y is
+ * zero above g's first term, so only the trailing block is solved (by LAPACK's
+ * triangular solve, without LAPACKE's scan of the matrix for NaN) */
 static void forward_bound(const double *Lf, int D, const stretch_set *bs, int k, double *y)
 {
     int idx[32], first = D;
@@ -127,26 +188,15 @@ static void forward_bound(const double *Lf, int D, const stretch_set *bs, int k,
         y[idx[t]] += co[t];
         first = idx[t] < first ? idx[t] : first;
     }
-    for (int c = first; c < D; c++) {
-        if (y[c] == 0)
-            continue;
-        const double *col = Lf + (size_t)c * D;
-        double yc = y[c] /= col[c];
-        for (int r = c + 1; r < D; r++)
-            y[r] -= col[r] * yc;
-    }
+    if (first < D)
+        LAPACKE_dtrtrs_work(LAPACK_COL_MAJOR, 'L', 'N', 'N', D - first, 1, Lf + (size_t)first * D + first, D, y + first,
+                            D - first);
 }
 
 /* x <- L^-T x */
 static void backward(const double *Lf, int D, double *x)
 {
-    for (int c = D - 1; c >= 0; c--) {
-        const double *col = Lf + (size_t)c * D;
-        double s = x[c];
-        for (int r = c + 1; r < D; r++)
-            s -= col[r] * x[r];
-        x[c] = s / col[c];
-    }
+    LAPACKE_dtrtrs_work(LAPACK_COL_MAJOR, 'L', 'T', 'N', D, 1, Lf, D, x, D);
 }
 
 /* C C^T = S for the nw x nw leading block of S (leading dimension ld), C lower
@@ -361,6 +411,39 @@ static void basis_and_slope(mc_basis basis, int count, double x, double *w, doub
         dw[i] = (wh[i] - wl[i]) / (hi - lo);
 }
 
+/* a sample: the columns that act at the point whose basis weights and slopes along the
+ * two axes are ws, dws and wt, dwt (at most 4 x 4), the gradient of each's weight, and
+ * the map's Jacobian there for the control columns pc */
+static void sample_fill(const mc_lattice *L, const double *ws, const double *dws, const double *wt, const double *dwt,
+                        const double (*pc)[2], stretch_sample *sp)
+{
+    const int l = L->l, m = L->m;
+    int i0 = 0, i1 = l - 1;
+    while (i0 < l - 1 && ws[i0] == 0 && dws[i0] == 0)
+        i0++;
+    while (i1 > i0 && ws[i1] == 0 && dws[i1] == 0)
+        i1--;
+    sp->cnt = 0;
+    for (int j = 0; j < m; j++) {
+        if (wt[j] == 0 && dwt[j] == 0)
+            continue;
+        for (int i = i0; i <= i1; i++) {
+            double a = dws[i] * wt[j] / L->size[0], b = ws[i] * dwt[j] / L->size[1];
+            if ((a == 0 && b == 0) || sp->cnt == 16)
+                continue;
+            sp->cq[sp->cnt] = j * l + i;
+            sp->gx[sp->cnt] = a;
+            sp->gy[sp->cnt++] = b;
+        }
+    }
+    memset(sp->J0, 0, sizeof sp->J0);
+    for (int k = 0; k < sp->cnt; k++)
+        for (int a = 0; a < 2; a++) {
+            sp->J0[a][0] += sp->gx[k] * pc[sp->cq[k]][a];
+            sp->J0[a][1] += sp->gy[k] * pc[sp->cq[k]][a];
+        }
+}
+
 /* The bounds on a lattice's stretch (see stretch_set). Along each row of control
  * columns the u difference of neighbours stays at least c times the current one, and
  * likewise v along each column: the map's du'/du and dv'/dv are blends of these
@@ -371,7 +454,8 @@ static void basis_and_slope(mc_basis basis, int count, double x, double *w, doub
  * short of c by at most 1.8 % of the difference of the two principal stretches). u
  * unknowns at [0, N), v at [voff, voff + N); axes: 1 the u differences, 2 the v ones, 3
  * both. Returns 0, or -1 when out of memory (free with set_free). */
-static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, int axes, stretch_set *bs)
+static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, int axes, const mc_dffd_shape *shapes,
+                          size_t shape_count, stretch_set *bs)
 {
     const int l = L->l, m = L->m, N = l * m;
     int ns = coupled ? stretch_samples(L, 0) : 0, nt = coupled ? stretch_samples(L, 1) : 0;
@@ -386,8 +470,13 @@ static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, 
     double (*pc)[2] = malloc((size_t)N * sizeof *pc); /* the control columns in (u, v) */
     bs->diff = malloc((size_t)2 * N * sizeof *bs->diff);
     bs->samp = ns > 0 && nt > 0 ? malloc((size_t)ns * nt * sizeof *bs->samp) : NULL;
+    if (!coupled)
+        shape_count = 0;
+    bs->shape = malloc((4 * shape_count + 1) * sizeof *bs->shape);
+    bs->shsamp = malloc((shape_count + 1) * sizeof *bs->shsamp);
     double *wsx = malloc(((size_t)ns * 2 * l + 1) * sizeof *wsx), *wty = malloc(((size_t)nt * 2 * m + 1) * sizeof *wty);
-    if (!pc || !bs->diff || (ns > 0 && nt > 0 && !bs->samp) || !wsx || !wty) {
+    if (!pc || !bs->diff || (ns > 0 && nt > 0 && !bs->samp) || !bs->shape || !bs->shsamp || !wsx || !wty || L->l > 64 ||
+        L->m > 64) {
         free(pc);
         free(wsx);
         free(wty);
@@ -413,29 +502,46 @@ static int stretch_bounds(const mc_lattice *L, double c, int coupled, int voff, 
         basis_and_slope(L->basis, m, (sj + 0.5) / nt, wty + (size_t)sj * 2 * m, wty + (size_t)sj * 2 * m + m);
     for (int sj = 0; sj < nt; sj++)
         for (int si = 0; si < ns; si++) {
-            const double *ws = wsx + (size_t)si * 2 * l, *dws = ws + l, *wt = wty + (size_t)sj * 2 * m, *dwt = wt + m;
-            stretch_sample *sp = bs->samp + bs->nsamp++;
-            /* the columns that act here (at most 4 x 4) and the gradient of each's weight */
-            sp->cnt = 0;
-            for (int j = 0; j < m; j++) {
-                if (wt[j] == 0 && dwt[j] == 0)
-                    continue;
-                for (int i = 0; i < l; i++) {
-                    double a = dws[i] * wt[j] / L->size[0], b = ws[i] * dwt[j] / L->size[1];
-                    if ((a == 0 && b == 0) || sp->cnt == 16)
-                        continue;
-                    sp->cq[sp->cnt] = j * l + i;
-                    sp->gx[sp->cnt] = a;
-                    sp->gy[sp->cnt++] = b;
-                }
-            }
-            memset(sp->J0, 0, sizeof sp->J0);
-            for (int k = 0; k < sp->cnt; k++)
-                for (int a = 0; a < 2; a++) {
-                    sp->J0[a][0] += sp->gx[k] * pc[sp->cq[k]][a];
-                    sp->J0[a][1] += sp->gy[k] * pc[sp->cq[k]][a];
-                }
+            const double *ws = wsx + (size_t)si * 2 * l, *wt = wty + (size_t)sj * 2 * m;
+            sample_fill(L, ws, ws + l, wt, wt + m, (const double(*)[2])pc, bs->samp + bs->nsamp++);
         }
+    /* the shape bounds, each at its point */
+    for (size_t q = 0; q < shape_count; q++) {
+        const mc_dffd_shape *sh = shapes + q;
+        double str[3], w1[256];
+        mc_lattice_local(L, sh->p, str);
+        if (!(sh->k >= 0 && sh->k < 1) || !(str[0] >= 0 && str[0] <= 1 && str[1] >= 0 && str[1] <= 1))
+            continue;
+        basis_and_slope(L->basis, l, str[0], w1, w1 + l);
+        basis_and_slope(L->basis, m, str[1], w1 + 2 * l, w1 + 2 * l + m);
+        stretch_sample *smp = bs->shsamp + q;
+        sample_fill(L, w1, w1 + l, w1 + 2 * l, w1 + 2 * l + m, (const double(*)[2])pc, smp);
+        /* the edge along a at least k times the edge along b, this bounded from above
+         * by |b^T J b| + |c^T J b| (c = b turned a quarter: turned or not); and the
+         * stretch along both diagonals at least SHEAR_FLOOR of the mean of the two
+         * edges' (a shear that closes the corners) */
+        const double *a = sh->a, *b = sh->b, c[2] = {-sh->b[1], sh->b[0]};
+        for (int q2 = 0; q2 < 4; q2++) {
+            shape_bound *sb = bs->shape + bs->nshape++;
+            sb->s = smp;
+            if (q2 < 2) {
+                double sg = q2 ? -1 : 1;
+                memcpy(sb->u[0], a, 2 * sizeof *a), memcpy(sb->v[0], a, 2 * sizeof *a), sb->f[0] = 1;
+                memcpy(sb->u[1], b, 2 * sizeof *b), memcpy(sb->v[1], b, 2 * sizeof *b), sb->f[1] = -sh->k;
+                memcpy(sb->u[2], c, 2 * sizeof *c), memcpy(sb->v[2], b, 2 * sizeof *b), sb->f[2] = -sh->k * sg;
+            } else {
+                double sg = q2 == 3 ? -1 : 1, t[2] = {a[0] + sg * b[0], a[1] + sg * b[1]}, tl = hypot(t[0], t[1]);
+                if (!(tl > 1e-6)) {
+                    bs->nshape--;
+                    continue;
+                }
+                t[0] /= tl, t[1] /= tl;
+                memcpy(sb->u[0], t, sizeof t), memcpy(sb->v[0], t, sizeof t), sb->f[0] = 1;
+                memcpy(sb->u[1], a, 2 * sizeof *a), memcpy(sb->v[1], a, 2 * sizeof *a), sb->f[1] = -0.5 * SHEAR_FLOOR;
+                memcpy(sb->u[2], b, 2 * sizeof *b), memcpy(sb->v[2], b, 2 * sizeof *b), sb->f[2] = -0.5 * SHEAR_FLOOR;
+            }
+        }
+    }
     free(pc);
     free(wsx);
     free(wty);
@@ -446,6 +552,8 @@ static void set_free(stretch_set *bs)
 {
     free(bs->diff);
     free(bs->samp);
+    free(bs->shape);
+    free(bs->shsamp);
 }
 
 mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_duv, const unsigned char *fixed,
@@ -583,14 +691,14 @@ mc_status mc_dffd_solve(mc_lattice *L, const double *pts, const double *target_d
         stretch_set bs;
         int got = 0;
         if (coupled) {
-            got = stretch_bounds(L, cmin, 1, N, 3, &bs);
+            got = stretch_bounds(L, cmin, 1, N, 3, params->shapes, params->shapes ? params->shape_count : 0, &bs);
             if (!got)
                 got = solve_bounded(A, D, B, &bs);
             set_free(&bs);
         } else {
             /* u and v apart, on the same factor: the u differences act on the first column */
             for (int ax = 0; ax < 2 && got >= 0; ax++) {
-                got = stretch_bounds(L, cmin, 0, 0, ax + 1, &bs);
+                got = stretch_bounds(L, cmin, 0, 0, ax + 1, NULL, 0, &bs);
                 if (!got)
                     got = solve_bounded(A, D, cols + (size_t)ax * N, &bs);
                 set_free(&bs);

@@ -21,6 +21,7 @@ void mc_fit_free(mc_fit *fit)
     free(fit->node_rigid);
     free(fit->q_before);
     free(fit->q_after);
+    free(fit->shapes);
     memset(fit, 0, sizeof *fit);
 }
 
@@ -44,6 +45,84 @@ static mc_status lattice_copy(mc_lattice *dst, const mc_lattice *src)
     if (!st)
         memcpy(dst->ctrl, src->ctrl, sizeof(double) * 3 * (size_t)src->l * src->m * src->n);
     return st;
+}
+
+/* The element shape bounds (mc_dffd_shape) for the side-facing quads of the body (their
+ * edges lie in the view plane, so the map's in-plane Jacobian gives their shape): per
+ * cell of half a lattice span and per direction of the edge (eight bins over half a
+ * turn), the most demanding element's bound that its edge along a is not squeezed past
+ * 1 / A of its edge along b. */
+static mc_status shape_bounds(mc_fit *fit, double A)
+{
+    const mc_mesh *T = fit->tmpl;
+    const mc_lattice *L = &fit->prof->cb0.lattice;
+    const int ci = 2 * (L->l - 1), cj = 2 * (L->m - 1), bins = 8;
+    const size_t cells = (size_t)ci * cj * bins;
+    mc_dffd_shape *best = calloc(cells, sizeof *best);
+    if (!best)
+        return MC_ERR_NOMEM;
+    for (size_t e = 0; e < T->elem_count; e++) {
+        if (T->elem_type[e] != MC_ELEM_QUAD4)
+            continue;
+        const int64_t *c = T->conn + T->elem_start[e];
+        int skip = 0;
+        for (int k = 0; k < 4; k++)
+            skip |= fit->wheel_of_node[c[k]] >= 0 || fit->node_fixed[c[k]] || fit->node_rigid[c[k]];
+        if (skip)
+            continue;
+        const double *x[4] = {T->xyz + 3 * c[0], T->xyz + 3 * c[1], T->xyz + 3 * c[2], T->xyz + 3 * c[3]};
+        double t1[3], t2[3], d1[3], d2[3], n[3], g[3];
+        for (int d = 0; d < 3; d++) {
+            t1[d] = 0.5 * (x[1][d] - x[0][d] + x[2][d] - x[3][d]);
+            t2[d] = 0.5 * (x[3][d] - x[0][d] + x[2][d] - x[1][d]);
+            d1[d] = x[2][d] - x[0][d];
+            d2[d] = x[3][d] - x[1][d];
+            g[d] = 0.25 * (x[0][d] + x[1][d] + x[2][d] + x[3][d]);
+        }
+        n[0] = d1[1] * d2[2] - d1[2] * d2[1];
+        n[1] = d1[2] * d2[0] - d1[0] * d2[2];
+        n[2] = d1[0] * d2[1] - d1[1] * d2[0];
+        double nl = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        double nw = nl > 0 ? fabs(n[0] * L->axis[2][0] + n[1] * L->axis[2][1] + n[2] * L->axis[2][2]) / nl : 0;
+        if (nw < 0.9)
+            continue; /* not facing the side: its shape depends on more than the in-plane map */
+        double a1[2], a2[2];
+        for (int a = 0; a < 2; a++) {
+            a1[a] = t1[0] * L->axis[a][0] + t1[1] * L->axis[a][1] + t1[2] * L->axis[a][2];
+            a2[a] = t2[0] * L->axis[a][0] + t2[1] * L->axis[a][1] + t2[2] * L->axis[a][2];
+        }
+        double l1 = hypot(a1[0], a1[1]), l2 = hypot(a2[0], a2[1]), str[3];
+        if (!(l1 > 0 && l2 > 0))
+            continue;
+        mc_lattice_local(L, g, str);
+        int i = (int)(str[0] * ci), j = (int)(str[1] * cj);
+        if (i < 0 || j < 0 || i >= ci || j >= cj)
+            continue;
+        for (int s = 0; s < 2; s++) {
+            const double *ta = s ? a2 : a1, *tb = s ? a1 : a2;
+            double la = s ? l2 : l1, lb = s ? l1 : l2, k = fmin(lb / (A * la), 0.9);
+            double ang = atan2(ta[1], ta[0]);
+            if (ang < 0)
+                ang += 3.141592653589793;
+            int b = (int)(ang / 3.141592653589793 * bins) % bins;
+            mc_dffd_shape *sh = best + ((size_t)j * ci + i) * bins + b;
+            if (k > sh->k) {
+                memcpy(sh->p, g, sizeof sh->p);
+                sh->a[0] = ta[0] / la;
+                sh->a[1] = ta[1] / la;
+                sh->b[0] = tb[0] / lb;
+                sh->b[1] = tb[1] / lb;
+                sh->k = k;
+            }
+        }
+    }
+    size_t cnt = 0;
+    for (size_t q = 0; q < cells; q++)
+        if (best[q].k > 0.05)
+            best[cnt++] = best[q];
+    fit->shapes = best;
+    fit->shape_count = cnt;
+    return MC_OK;
 }
 
 mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profile *prof, const mc_fit_params *params)
@@ -158,7 +237,10 @@ mc_status mc_fit_init(mc_fit *fit, const mc_mesh *tmpl, const mc_template_profil
         hi = fmax(hi, prof->contour.uv[2 * i]);
     }
     fit->length = hi - lo;
-    st = mc_quality_summarize(tmpl, params ? &params->limits : NULL, fit->q_before);
+    double A = params && params->shape_aspect != 0 ? params->shape_aspect : 6;
+    st = A > 1 ? shape_bounds(fit, A) : MC_OK;
+    if (!st)
+        st = mc_quality_summarize(tmpl, params ? &params->limits : NULL, fit->q_before);
     if (st)
         mc_fit_free(fit);
     return st;
@@ -376,11 +458,8 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
      * points free to slide a little along the contour, then as freely as the rest, then
      * with ten, a hundred and a thousand times the smoothness. The codes give way first,
      * then the contour: a smoother map that misses the contour by more is better than a
-     * folded mesh. Before all that, a map 35 times smoother is tried (the squeeze of a
-     * short segment spread wider, elements kept better): it stands when it is sound and
-     * misses the contour by at most 1 % of the length */
+     * folded mesh. */
     double smooth0 = p.dffd.smooth > 0 ? p.dffd.smooth : 2e-3;
-    const double smooth_first = p.dffd.smooth > 0 ? smooth0 : 35 * smooth0;
     /* CB1's points between the feature points slide along CB1: the codes land where
      * they were found, and a segment that is shorter or longer than the template's is
      * squeezed or stretched as smoothly as the lattice can, not point for point */
@@ -406,14 +485,18 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
     p.dffd.weight = pw;
     if (p.dffd.min_stretch == 0)
         p.dffd.min_stretch = 0.15;
+    if (!p.dffd.shapes) {
+        p.dffd.shapes = fit->shapes;
+        p.dffd.shape_count = fit->shape_count;
+    }
     if (!(p.dffd.slide >= 1))
         p.dffd.tangent = tg;
     fit->smooth_used = smooth0;
     double t4 = t3, t5 = t3, t6 = t3;
-    for (int attempt = smooth_first > smooth0 ? -1 : 0; attempt < 6; attempt++) {
+    for (int attempt = 0; attempt < 6; attempt++) {
         /* the first fallbacks let the feature points slide too, a little, then as much
          * as the rest: the codes give way before the contour does */
-        p.dffd.smooth = attempt < 0 ? smooth_first : smooth0 * pow(10, attempt > 2 ? attempt - 2 : 0);
+        p.dffd.smooth = smooth0 * pow(10, attempt > 2 ? attempt - 2 : 0);
         fit->smooth_used = p.dffd.smooth;
         fit->codes_eased = p.dffd.tangent ? (attempt < 2 ? (attempt > 0 ? attempt : 0) : 2) : 0;
         if ((attempt == 1 || attempt == 2) && p.dffd.tangent) {
@@ -440,8 +523,28 @@ mc_status mc_fit_frame(mc_fit *fit, const double *xy, size_t n, const mc_fit_par
             }
         st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
         t4 = mc__now_ms();
-        if (!st && attempt < 0 && fit->residual > 0.01 * fit->length)
-            continue; /* the smoother map misses the contour: no need to morph by it */
+        if (!st && p.dffd.shape_count && fit->residual > 0.015 * fit->length) {
+            /* the map misses the contour: solved again without the shape bounds, it stands
+             * when it misses by less (from here on, then) */
+            size_t nc = 3 * (size_t)fit->lattice.l * fit->lattice.m * fit->lattice.n;
+            double *keep = malloc(nc * sizeof *keep), res_with = fit->residual;
+            if (!keep) {
+                st = MC_ERR_NOMEM;
+                break;
+            }
+            memcpy(keep, fit->lattice.ctrl, nc * sizeof *keep);
+            memcpy(fit->lattice.ctrl, prof->cb0.lattice.ctrl, nc * sizeof *keep);
+            size_t sc = p.dffd.shape_count;
+            p.dffd.shape_count = 0;
+            st = mc_dffd_solve(&fit->lattice, pts, duv, fx, np, &p.dffd, &fit->residual);
+            if (!st && fit->residual + 0.001 * fit->length >= res_with) {
+                memcpy(fit->lattice.ctrl, keep, nc * sizeof *keep); /* no better: the bounds stay */
+                fit->residual = res_with;
+                p.dffd.shape_count = sc;
+            }
+            free(keep);
+            t4 = mc__now_ms();
+        }
         if (!st) {
             /* every body node by the FFD; fixed nodes stay; wheels move with their centres */
             double *X = fit->morphed.xyz;

@@ -113,9 +113,25 @@ mc_status mc_cb1_build(const mc_template_profile *prof, const double *xy, size_t
 
 /* ---- direct-manipulation FFD ---- */
 
+/** A bound on the shape of the elements at a point p (3-D, world), J the map's in-plane
+ *  Jacobian there, a and b unit directions along the lattice's first two axes (an
+ *  element's two edge directions). An element with edges of lengths La along a and Lb
+ *  along b gets k = Lb / (A La): a^T J a >= k (b^T J b + |c^T J b|), c = b turned a
+ *  quarter, so its edge along a is not squeezed past 1 / A of its edge along b, turned
+ *  or not (the aspect ratio stays within about A, both ways by two such bounds). With
+ *  it, the stretch along both diagonals a +- b stays at least half the mean of the two
+ *  edges' stretches, so the map does not shear the element's corners shut (a right
+ *  corner closes to 45 degrees at most). Linear in the displacements: each is four
+ *  bounds of the quadratic programme. */
+typedef struct mc_dffd_shape {
+    double p[3];
+    double a[2], b[2];
+    double k;
+} mc_dffd_shape;
+
 /** DFFD options; zero fields take the defaults. */
 typedef struct mc_dffd_params {
-    double smooth;       /* [1e-3; the fit starts from 7e-2] weight of the thin-plate regulariser on
+    double smooth;       /* [1e-3; the fit's 2e-3] weight of the thin-plate regulariser on
                             the control displacements, relative to the constraints' */
     double ridge;        /* [1e-8] minimum-norm term */
     double fixed_weight; /* [100] weight of a fixed point's constraint relative to a target's */
@@ -139,6 +155,10 @@ typedef struct mc_dffd_params {
                               then a quadratic programme (Goldfarb-Idnani dual active set on the
                               Cholesky factor); on CB0 (the identity) the zero displacement meets
                               every bound, so a solution always exists */
+    const mc_dffd_shape *shapes; /* with min_stretch and tangent: bounds on the elements' shape,
+                                    solved with the stretch bounds (k < 1 for each, so that the
+                                    identity meets them) */
+    size_t shape_count;
 } mc_dffd_params;
 
 /** Solves for in-plane control point displacements (the same for every layer along w,
@@ -169,6 +189,10 @@ typedef struct mc_fit_params {
                                       at their centroid, their shape kept */
     size_t rigid_set_count;
     mc_quality_limits limits;
+    double shape_aspect;   /* [6] the DFFD bounds the squeeze of the side-facing elements so
+                              that none's aspect ratio passes about this (mc_dffd_shape, one
+                              bound per lattice half-span and edge direction, the most
+                              demanding element's); negative: no such bound */
     double code_weight;    /* [2] weight of a held feature point in the DFFD, relative to the
                               contour points between the codes */
     int check_open_arches; /* nonzero: return MC_ADJUSTED before the DFFD when no wheel of the
@@ -215,6 +239,8 @@ typedef struct mc_fit {
     unsigned char *node_rigid; /* 1 + the rigid group of each node, 0 for none */
     int rigid_groups;
     double rigid_centre[16][3], rigid_move[16][3];
+    mc_dffd_shape *shapes;                  /* the DFFD's element shape bounds */
+    size_t shape_count;
     mc_quality_summary *q_before, *q_after; /* part_count + 1 each */
     int inverted;                           /* elements inverted or collapsed by the morph */
     int frames;                             /* frames fitted so far */

@@ -18,11 +18,6 @@
 #include "mc/morph.h"
 #include "mc/templates.h"
 
-/* the level reached where the floor does not hold yet: the aspect growth of the SUV and
- * the coupe (a sedan's rear window and deck lid squeezed into an SUV's short rear slope
- * or a fastback's deck of a tenth of the sedan's: the stretch bound keeps each element
- * within a squeeze of 1 / 0.15, which a code of 1.5 % needs all of) */
-static const double REACHED_GROWTH = 2.1;
 static const char *const style_name[5] = {"sedan", "hatchback", "SUV", "coupe", "leaf"};
 
 typedef struct fit_score {
@@ -332,10 +327,10 @@ static int fit_one(tmpl_ctx *c, const studio *p, fit_score *out)
  * dark, two seeds). Asserted for every frame: the silhouette floor (IoU, mean and
  * largest boundary distance), no inverted element, panels flat across the width stay
  * flat, no mirror or rotation, every code held (none eased) and within 1.5 % of the
- * length of its true place. The element-quality floor (worst aspect ratio at most 1.5
- * times the template's) holds for the sedan and the hatchback, not yet for the SUV and
- * the coupe: there the level reached is asserted so a regression shows, and the figures
- * are printed: the issue stays open on them. */
+ * length of its true place; and over each style's frames the element-quality floor:
+ * the worst aspect ratio at most 1.5 times the template's (the DFFD's shape bounds keep
+ * a fastback's deck, squeezed to a quarter of the sedan's, and an SUV's pillars from
+ * flattening the side panels under them). */
 static void sedan_onto_four_styles(void **state)
 {
     (void)state;
@@ -367,12 +362,10 @@ static void sedan_onto_four_styles(void **state)
     for (int style = 0; style < 4; style++)
         print_message("%-9s worst code %.2f %% of length (floor 1.5 %%), worst aspect growth %.2fx (floor 1.5x)\n",
                       style_name[style], worst_code[style], worst_growth[style]);
-    assert_true(worst_growth[0] <= 1.5); /* the floor: sedan, hatchback */
-    assert_true(worst_growth[1] <= 1.5);
-    for (int style = 0; style < 4; style++)
-        assert_true(worst_code[style] <= 1.5); /* the floor */
-    for (int style = 2; style < 4; style++)
-        assert_true(worst_growth[style] <= REACHED_GROWTH);
+    for (int style = 0; style < 4; style++) {
+        assert_true(worst_code[style] <= 1.5); /* the floors */
+        assert_true(worst_growth[style] <= 1.5);
+    }
     ctx_free(&c);
 }
 
@@ -622,7 +615,7 @@ static void dffd_slides_along_the_target(void **state)
     for (int slide = 0; slide < 2; slide++) {
         mc_lattice L;
         assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
-        mc_dffd_params dp = {1e-3, 1e-10, 0, slide ? tan : NULL, 0.001, 0, NULL, 0};
+        mc_dffd_params dp = {1e-3, 1e-10, 0, slide ? tan : NULL, 0.001, 0, NULL, 0, NULL, 0};
         assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, slide ? &res_slide : &res_fixed), MC_OK);
         for (int q = 0; q < NP; q++) {
             double m[3];
@@ -666,7 +659,7 @@ static void dffd_slides_along_the_target(void **state)
             qd[2 * q + 1] = 0;
             qt[2 * q] = qt[2 * q + 1] = 0; /* held in both directions */
         }
-        mc_dffd_params dp = {1e-3, 1e-10, 0, qt, 0.01, c ? 1.0 : 0, NULL, 0};
+        mc_dffd_params dp = {1e-3, 1e-10, 0, qt, 0.01, c ? 1.0 : 0, NULL, 0, NULL, 0};
         double res;
         assert_int_equal(mc_dffd_solve(&L, qp, qd, NULL, NQ, &dp, &res), MC_OK);
         double p0[3] = {500, 650, 100}, px[3] = {510, 650, 100}, py[3] = {500, 660, 100}, m0[3], mx[3], my[3];
@@ -729,7 +722,7 @@ static void dffd_stretch_is_bounded(void **state)
         for (int bound = 0; bound < 2; bound++) {
             mc_lattice L;
             assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
-            mc_dffd_params dp = {1e-4, 1e-10, 0, coupled ? tan : NULL, 0.01, -1, NULL, bound ? 0.4 : 0};
+            mc_dffd_params dp = {1e-4, 1e-10, 0, coupled ? tan : NULL, 0.01, -1, NULL, bound ? 0.4 : 0, NULL, 0};
             assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res[bound]), MC_OK);
             map_stretch(&L, &dmin[bound], &amin[bound]);
             mc_lattice_free(&L);
@@ -745,6 +738,68 @@ static void dffd_stretch_is_bounded(void **state)
         }
         assert_true(res[1] > res[0] + 10); /* the targets give way */
     }
+}
+
+/* The shape bound: two vertical lines pulled together squeeze the band between them
+ * along u. Bounds at points of the band ask that the stretch along u stay at least half
+ * of the length along v (the edge along v bounded from above, turned or not), and
+ * the stretch along the diagonals at least half the edges' mean: free, the squeeze
+ * breaks that; bounded, it holds at every bound's point, by the map's
+ * Jacobian measured there (central differences). (The map meets it by squeezing the
+ * band along v too, so the lines still reach their targets.) */
+static void dffd_shape_is_bounded(void **state)
+{
+    (void)state;
+    const double origin[3] = {0, 0, 0}, axis[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, size[3] = {1000, 1000, 200};
+    enum { NP = 100, NS = 9 };
+    double pts[3 * NP], duv[2 * NP], tan[2 * NP];
+    for (int q = 0; q < NP; q++) {
+        double t = (q % 50) / 49.0;
+        pts[3 * q] = q < 50 ? 400 : 600;
+        pts[3 * q + 1] = 250 + 500 * t;
+        pts[3 * q + 2] = 100;
+        duv[2 * q] = q < 50 ? 70 : -70;
+        duv[2 * q + 1] = 0;
+        tan[2 * q] = tan[2 * q + 1] = 0;
+    }
+    mc_dffd_shape sh[NS];
+    for (int k = 0; k < NS; k++)
+        sh[k] = (mc_dffd_shape){{440 + 15 * (k % 3), 350 + 100 * (k / 3), 100}, {1, 0}, {0, 1}, 0.5};
+    double worst[2], res[2];
+    for (int bound = 0; bound < 2; bound++) {
+        mc_lattice L;
+        assert_int_equal(mc_lattice_init(&L, 12, 12, 2, MC_BASIS_BSPLINE, origin, axis, size), MC_OK);
+        mc_dffd_params dp = {1e-4, 1e-10, 0, tan, 0.01, -1, NULL, 0.1, bound ? sh : NULL, bound ? NS : 0};
+        assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res[bound]), MC_OK);
+        worst[bound] = INFINITY;
+        for (int k = 0; k < NS; k++) {
+            const double h = 1e-3, *p = sh[k].p;
+            double J[2][2];
+            for (int a = 0; a < 2; a++) {
+                double lo[3] = {p[0], p[1], p[2]}, hi[3] = {p[0], p[1], p[2]}, fl[3], fh[3];
+                lo[a] -= h;
+                hi[a] += h;
+                mc_lattice_eval(&L, lo, fl);
+                mc_lattice_eval(&L, hi, fh);
+                J[0][a] = (fh[0] - fl[0]) / (2 * h);
+                J[1][a] = (fh[1] - fl[1]) / (2 * h);
+            }
+            /* a^T J a - k (b^T J b + |c^T J b|), a = u, b = v, c = -u; and along the
+             * diagonals (1, +-1) / sqrt 2 the stretch at least half the edges' mean */
+            double v = J[0][0] - sh[k].k * (J[1][1] + fabs(J[0][1]));
+            for (int sg = -1; sg <= 1; sg += 2) {
+                double d = 0.5 * (J[0][0] + J[1][1] + sg * (J[0][1] + J[1][0]));
+                v = fmin(v, d - 0.25 * (J[0][0] + J[1][1]));
+            }
+            worst[bound] = fmin(worst[bound], v);
+        }
+        mc_lattice_free(&L);
+    }
+    print_message("dffd shape bound: worst slack free %.4f (residual %.2f), bounded %.2g (residual %.2f)\n", worst[0],
+                  res[0], worst[1], res[1]);
+    assert_true(worst[0] < -0.1); /* free: squeezed flat */
+    assert_true(worst[1] >= -1e-5);
+    assert_true(res[1] < 1);
 }
 
 static void dffd_reaches_a_reachable_target(void **state)
@@ -777,7 +832,7 @@ static void dffd_reaches_a_reachable_target(void **state)
         duv[2 * q] = m[0] - p[0];
         duv[2 * q + 1] = m[1] - p[1];
     }
-    mc_dffd_params dp = {1e-10, 1e-12, 0, NULL, 0, 0, NULL, 0};
+    mc_dffd_params dp = {1e-10, 1e-12, 0, NULL, 0, 0, NULL, 0, NULL, 0};
     double res;
     assert_int_equal(mc_dffd_solve(&L, pts, duv, NULL, NP, &dp, &res), MC_OK);
     assert_true(res < 1e-3);
@@ -893,6 +948,7 @@ int main(void)
         cmocka_unit_test(dffd_reaches_a_reachable_target),
         cmocka_unit_test(dffd_slides_along_the_target),
         cmocka_unit_test(dffd_stretch_is_bounded),
+        cmocka_unit_test(dffd_shape_is_bounded),
         cmocka_unit_test(bad_input_is_refused),
         cmocka_unit_test(the_lattice_pair_is_the_fit),
         cmocka_unit_test(rigid_and_fixed_regions),
