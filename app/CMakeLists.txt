@@ -8,5 +8,6 @@ target_compile_definitions(mc_app PRIVATE _POSIX_C_SOURCE=200809L)
 
 add_executable(morphcam main.c run.c)
 target_compile_definitions(morphcam PRIVATE MC_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
-target_link_libraries(morphcam PRIVATE mc_app)
+find_package(Threads REQUIRED)
+target_link_libraries(morphcam PRIVATE mc_app Threads::Threads)
 target_compile_definitions(morphcam PRIVATE _POSIX_C_SOURCE=200809L)

@@ -2,6 +2,7 @@
  * saved CB0 -> CB1 lattice pair applied to another mesh, and the main job on the
  * embedded default. Depends on pipeline.h, cli.h, meshio.h, image.h. */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -139,6 +140,24 @@ static int parse_run(int argc, char **argv, run_args *a, const char *cmd)
     return 0;
 }
 
+/* the photo, read on a thread of its own while the template is built and analysed */
+typedef struct image_job {
+    const char *path;
+    mc_image im;
+    mc_status st;
+    double ms;
+    char msg[1200];
+} image_job;
+
+static void *image_job_run(void *arg)
+{
+    image_job *j = arg;
+    double t = mc_now_ms();
+    j->st = mc_image_load(j->path, &j->im, j->msg, sizeof j->msg);
+    j->ms = mc_now_ms() - t;
+    return NULL;
+}
+
 /* the whole job: template, image, frame, files; prints where the outputs are */
 static int run_job(const char *cmd, run_args *a)
 {
@@ -157,10 +176,25 @@ static int run_job(const char *cmd, run_args *a)
     a->o.fit.rigid_sets = a->rigid;
     a->o.fit.rigid_set_count = a->rigid_count;
     double t0 = mc_now_ms();
+    image_job *ij = calloc(1, sizeof *ij);
+    if (!ij) {
+        free(pins);
+        fprintf(stderr, "morphcam %s: out of memory\n", cmd);
+        return exit_for(MC_ERR_NOMEM);
+    }
+    ij->path = a->image;
+    pthread_t reader;
+    int threaded = pthread_create(&reader, NULL, image_job_run, ij) == 0;
     mc_pipeline p;
     st = mc_pipeline_open(&p, a->tmpl, &a->o, msg, sizeof msg);
+    if (threaded)
+        pthread_join(reader, NULL);
+    else
+        image_job_run(ij);
     if (st) {
         fprintf(stderr, "morphcam %s: %s\n", cmd, msg);
+        mc_image_free(&ij->im);
+        free(ij);
         free(pins);
         return exit_for(st);
     }
@@ -172,16 +206,17 @@ static int run_job(const char *cmd, run_args *a)
         double unit_mm = (p.tmpl.mesh.frame.unit_m > 0 ? p.tmpl.mesh.frame.unit_m : 0.001) * 1000;
         p.opt.fit.align.units_per_px = a->mm_per_px / unit_mm;
     }
-    double t1 = mc_now_ms();
-    mc_image im;
-    st = mc_image_load(a->image, &im, msg, sizeof msg);
-    double t2 = mc_now_ms();
+    mc_image im = ij->im;
+    st = ij->st;
+    double ms_image = ij->ms;
     if (st) {
-        fprintf(stderr, "morphcam %s: %s\n", cmd, msg);
+        fprintf(stderr, "morphcam %s: %s\n", cmd, ij->msg);
+        free(ij);
         mc_pipeline_close(&p);
         free(pins);
         return exit_for(st);
     }
+    free(ij);
     st = mc_pipeline_frame(&p, &im, a->image, msg, sizeof msg);
     int code = 0;
     if (st && st != MC_ERR_NUMERIC) {
@@ -200,7 +235,7 @@ static int run_job(const char *cmd, run_args *a)
                     "morphcam %s: %s: warning: the object touches the frame's edge; the contour follows the "
                     "edge there\n",
                     cmd, a->image);
-        mc_status ws = mc_pipeline_write(&p, &im, a->image, a->dir, t2 - t1, msg, sizeof msg);
+        mc_status ws = mc_pipeline_write(&p, &im, a->image, a->dir, ms_image, msg, sizeof msg);
         if (ws) {
             fprintf(stderr, "morphcam %s: %s\n", cmd, msg);
             code = EXIT_RUNTIME;
@@ -227,7 +262,7 @@ static int run_job(const char *cmd, run_args *a)
                    p.fit.inverted);
             printf("times: template %.0f ms, analysis %.0f ms, image %.0f ms, contour %.0f ms, fit %.0f ms, whole run "
                    "%.0f ms; DFFD smoothness %g, codes %s\n",
-                   p.ms_template, p.ms_analyze, t2 - t1, p.ms_contour, p.ms_fit, total, p.fit.smooth_used,
+                   p.ms_template, p.ms_analyze, ms_image, p.ms_contour, p.ms_fit, total, p.fit.smooth_used,
                    p.fit.codes_eased == 0   ? "held"
                    : p.fit.codes_eased == 1 ? "eased (slid a little: holding them spoilt the mesh)"
                                             : "free (slid along the contour: holding them spoilt the mesh)");
