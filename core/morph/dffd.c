@@ -72,7 +72,7 @@ typedef struct stretch_set {
     double c;
     stretch_diff *diff;
     stretch_sample *samp;
-    shape_bound *shape; /* after the directions: the elements' shape (see shape_set) */
+    shape_bound *shape; /* after the directions: the elements' shape (see stretch_bounds) */
     stretch_sample *shsamp; /* their samples, one per shape */
     double dir[STRETCH_DIRS][2];
 } stretch_set;
@@ -119,6 +119,7 @@ static double shape_value(const shape_bound *sb, int voff, const double *x)
     return v;
 }
 
+/* bound k's terms (at most 32) into idx, co; returns their count, its h to *h */
 static int bound_terms(const stretch_set *bs, int k, int *idx, double *co, double *h)
 {
     if (k < bs->ndiff) {
@@ -140,14 +141,10 @@ static int bound_terms(const stretch_set *bs, int k, int *idx, double *co, doubl
         return 2 * sb->s->cnt;
     }
     const stretch_sample *sp = bs->samp + k / STRETCH_DIRS;
-    double ta = bs->dir[k % STRETCH_DIRS][0], tb = bs->dir[k % STRETCH_DIRS][1];
-    for (int q = 0; q < sp->cnt; q++) {
-        idx[q] = sp->cq[q];
-        co[q] = ta * ta * sp->gx[q] + ta * tb * sp->gy[q];
-        idx[sp->cnt + q] = bs->voff + sp->cq[q];
-        co[sp->cnt + q] = ta * tb * sp->gx[q] + tb * tb * sp->gy[q];
-    }
-    *h = bs->c - (ta * ta * sp->J0[0][0] + ta * tb * (sp->J0[0][1] + sp->J0[1][0]) + tb * tb * sp->J0[1][1]);
+    const double *t = bs->dir[k % STRETCH_DIRS];
+    memset(co, 0, 2 * (size_t)sp->cnt * sizeof *co);
+    stretch_terms(sp, bs->voff, t, t, 1, idx, co);
+    *h = bs->c - stretch_at(sp, bs->voff, t, t, NULL);
     return 2 * sp->cnt;
 }
 
@@ -158,21 +155,10 @@ static double bound_slack(const stretch_set *bs, int k, const double *x)
         return (x[df->hi] - x[df->lo]) * df->g + (1 - bs->c);
     }
     k -= bs->ndiff;
-    if (k >= STRETCH_DIRS * bs->nsamp) {
+    if (k >= STRETCH_DIRS * bs->nsamp)
         return shape_value(bs->shape + (k - STRETCH_DIRS * bs->nsamp), bs->voff, x);
-    }
-    const stretch_sample *sp = bs->samp + k / STRETCH_DIRS;
-    double ta = bs->dir[k % STRETCH_DIRS][0], tb = bs->dir[k % STRETCH_DIRS][1];
-    /* t^T J t with J = J0 + the displacement's gradient */
-    double J[2][2] = {{sp->J0[0][0], sp->J0[0][1]}, {sp->J0[1][0], sp->J0[1][1]}};
-    for (int q = 0; q < sp->cnt; q++) {
-        double du = x[sp->cq[q]], dv = x[bs->voff + sp->cq[q]];
-        J[0][0] += sp->gx[q] * du;
-        J[0][1] += sp->gy[q] * du;
-        J[1][0] += sp->gx[q] * dv;
-        J[1][1] += sp->gy[q] * dv;
-    }
-    return ta * ta * J[0][0] + ta * tb * (J[0][1] + J[1][0]) + tb * tb * J[1][1] - bs->c;
+    const double *t = bs->dir[k % STRETCH_DIRS];
+    return stretch_at(bs->samp + k / STRETCH_DIRS, bs->voff, t, t, x) - bs->c;
 }
 
 /* y = L^-1 g for bound k's g, L the lower Cholesky factor (column-major, D x D): y is
