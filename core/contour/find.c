@@ -27,6 +27,58 @@ void mc_contour_result_free(mc_contour_result *r)
     memset(r, 0, sizeof *r);
 }
 
+/* A highlight band as bright as the backdrop, where it runs out through the outline,
+ * cuts a slit into the mask: a thin run of backdrop along the band, which the snake
+ * would follow in. Per column, a gap of up to `gap` rows with the object above and below
+ * it is a slit's cross-section; where such cross-sections run on along a row for `len`
+ * columns or more (a slit, not a notch), they are filled. Only over the object's upper
+ * 60 %: lower down a thin light gap between the sill and a contact shadow is the floor's
+ * (open_floor_gaps). tmp: w * h bytes. Returns the pixels filled. */
+static size_t close_slits(unsigned char *m, int w, int h, int gap, int len, unsigned char *tmp)
+{
+    int y0 = -1, y1 = -1;
+    for (int y = 0; y < h; y++)
+        if (memchr(m + (size_t)y * w, 1, (size_t)w)) {
+            if (y0 < 0)
+                y0 = y;
+            y1 = y;
+        }
+    if (y0 < 0)
+        return 0;
+    int ylim = y0 + (int)(0.6 * (y1 - y0));
+    memset(tmp, 0, (size_t)w * h);
+    for (int x = 0; x < w; x++)
+        for (int y = y0 + 1; y <= ylim; y++) {
+            if (m[(size_t)y * w + x] || !m[(size_t)(y - 1) * w + x])
+                continue;
+            int e = y;
+            while (e < h && e - y < gap + 1 && !m[(size_t)e * w + x])
+                e++;
+            if (e < h && e - y <= gap && m[(size_t)e * w + x])
+                for (int k = y; k < e; k++)
+                    tmp[(size_t)k * w + x] = 1;
+            y = e - 1;
+        }
+    size_t out = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w;) {
+            if (!tmp[(size_t)y * w + x]) {
+                x++;
+                continue;
+            }
+            int e = x;
+            while (e < w && tmp[(size_t)y * w + e])
+                e++;
+            if (e - x >= len)
+                for (int k = x; k < e; k++) {
+                    m[(size_t)y * w + k] = 1;
+                    out++;
+                }
+            x = e;
+        }
+    return out;
+}
+
 /* Binary dilation (grow = 1) or erosion of a 0/1 mask by a square of radius r, as two
  * separable running-count passes; tmp holds w * h bytes. */
 static void morph_square(unsigned char *m, int w, int h, int r, int grow, unsigned char *tmp)
@@ -964,6 +1016,207 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
     return o;
 }
 
+/* The nc channels of the frame ch at (x, y), bilinear (clamped to the frame) */
+static void colour_at(const mc_plane *ch, int nc, double x, double y, float *c)
+{
+    const int W = ch[0].w, H = ch[0].h;
+    if (x < 0) x = 0;
+    if (y < 0) y = 0;
+    if (x > W - 1.001) x = W - 1.001;
+    if (y > H - 1.001) y = H - 1.001;
+    int x0 = (int)x, y0 = (int)y;
+    float ax = (float)(x - x0), ay = (float)(y - y0);
+    for (int k = 0; k < nc; k++) {
+        const float *d = ch[k].data + (size_t)y0 * ch[k].stride + x0;
+        size_t s = ch[k].stride;
+        c[k] = (1 - ay) * ((1 - ax) * d[0] + ax * d[1]) + ay * ((1 - ax) * d[s] + ax * d[s + 1]);
+    }
+}
+
+/* A grey body's top under a band as bright as the backdrop can leave a sliver of a few
+ * pixels, the body a few levels off the backdrop, between the true outline and the
+ * band's falloff: too thin or too faint for fill_pockets, and with no ridge of its own
+ * in the smoothed edge map (the falloff's gradient rises through it), so the polish
+ * stops on the falloff. On the unsmoothed frame ch (ox, oy: xy's origin in it), each
+ * point on the upper half of the outline whose outward normal points up (a shadow lies
+ * beside or under a body, never over it) gets a luminance profile along that normal,
+ * -3 to 14 px in half-pixel steps, each sample averaged over 7 px along the contour,
+ * signed so that it rises from the backdrop (the mean of 12 to 14 px out) inwards.
+ * Where the profile still rises inwards past the point (a ramp: over the 1.5 px inside
+ * it, more than 0.35 of its rise over the 3 px across it; a step's inner shoulder is
+ * flat, so a sharp edge, or a blurred one up to about 2.5 px, is left alone), its
+ * outermost departure past T (4x the noise beyond, 3/255 and 5 % of the rise, for 1 px
+ * inwards) starts a search for the edge: the half-level crossing of the profile's level
+ * 2 px inside the estimate, refined until it settles (a step's settles on the step, a
+ * sliver's on the sliver's), and no more than 1 px inside the departure's foot (a
+ * falloff from the outline with no step of its own walks the search down the ramp). An
+ * edge 1.25 to 11 px out moves the point there, unless that lands on a protrusion the
+ * minimum width cut off (cut: working resolution w x h, scales sx, sy; may be NULL).
+ * The moves, as vectors (a point at a kink takes its neighbours' move, not theirs along
+ * its own normal), go through a 9-point median per component (a point without a move
+ * counts as 0) and, where longer, the 5-point mean of it (a run's ends ramp out rather
+ * than step). Returns the points moved. */
+static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy,
+                               const unsigned char *cut, int w, int h, double sx, double sy)
+{
+    if (n < 8)
+        return 0;
+    double *off = calloc(2 * n, sizeof *off); /* each point's move */
+    if (!off)
+        return 0;
+    double area = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = (i + 1) % n;
+        area += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    double ytop = 1e30, ybot = -1e30;
+    for (size_t i = 0; i < n; i++) {
+        ytop = fmin(ytop, xy[2 * i + 1]);
+        ybot = fmax(ybot, xy[2 * i + 1]);
+    }
+    const double orient = area > 0 ? 1 : -1, step = 0.5, ymid = 0.5 * (ytop + ybot);
+    enum { K0 = -6, K1 = 28, KB = 24, NK = K1 - K0 + 1 }; /* samples at step * k: -3 to 14 px; the backdrop from KB on */
+#pragma omp parallel for schedule(dynamic, 32)
+    for (size_t i = 0; i < n; i++) {
+        size_t a = (i + n - 3) % n, b = (i + 3) % n; /* over 6 points: a kink of one does not turn it */
+        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
+        if (tl <= 0)
+            continue;
+        tx /= tl;
+        ty /= tl;
+        double nx = orient * ty, ny = -orient * tx;
+        if (ny > -0.5 || xy[2 * i + 1] > ymid)
+            continue;
+        /* the luminance (the channels' mean: JPEG keeps it at full resolution, its
+         * chroma at half, bled a pixel or two past an edge); the ramp test's samples
+         * first (3 and 1.5 px in, 1.5 px out, the backdrop's): most points fail it */
+        float pr[NK], lb = 0, noise = 0;
+        for (int k = 0; k < NK; k++) {
+            if (k == 1 || k == 4)
+                k = k == 1 ? 3 : 9;
+            else if (k == 10)
+                k = KB - K0;
+            float acc = 0, c[4];
+            for (int t = -3; t <= 3; t++) {
+                colour_at(ch, nc, xy[2 * i] + ox + (k + K0) * step * nx + t * tx,
+                          xy[2 * i + 1] + oy + (k + K0) * step * ny + t * ty, c);
+                for (int q = 0; q < nc; q++)
+                    acc += c[q];
+            }
+            pr[k] = acc / (7 * nc);
+        }
+        for (int k = KB - K0; k < NK; k++)
+            lb += pr[k] / (K1 - KB + 1);
+        float dl = fabsf(pr[0] - lb), sg = pr[0] > lb ? 1.0f : -1.0f;
+        /* only on a ramp that still rises inwards */
+        if (dl < 4.0f / 255 || !(sg * (pr[0] - pr[3]) > 0.35f * sg * (pr[3] - pr[9])))
+            continue;
+        for (int k = 1; k < KB - K0; k++) {
+            if (k == 3 || k == 9)
+                continue;
+            float acc = 0, c[4];
+            for (int t = -3; t <= 3; t++) {
+                colour_at(ch, nc, xy[2 * i] + ox + (k + K0) * step * nx + t * tx,
+                          xy[2 * i + 1] + oy + (k + K0) * step * ny + t * ty, c);
+                for (int q = 0; q < nc; q++)
+                    acc += c[q];
+            }
+            pr[k] = acc / (7 * nc);
+        }
+        for (int k = 0; k < NK; k++)
+            pr[k] = sg * (pr[k] - lb);
+        for (int k = KB - K0; k < NK; k++)
+            noise += pr[k] * pr[k];
+        noise = sqrtf(noise / (K1 - KB + 1));
+        /* the outermost departure: from 5.5 px out inwards, the first sample past T with
+         * the next 1 px inwards past it too */
+        float T = fmaxf(fmaxf(4 * noise, 3.0f / 255), 0.05f * dl);
+        int kd = -1;
+        for (int k = KB - K0 - 1; k >= 2; k--)
+            if (pr[k] > T && pr[k - 1] > T && pr[k - 2] > T) {
+                kd = k;
+                break;
+            }
+        if (kd < 0)
+            continue;
+        /* the edge: the step's half-level crossing, refined from the departure on */
+        double e = step * (kd + K0), es = -1e30;
+        for (int round = 0; round < 6; round++) {
+            double fk = (e - 2.0) / step - K0;
+            if (fk < 0)
+                break;
+            int k0 = (int)fk;
+            float half = 0.5f * (float)(pr[k0] + (fk - k0) * (pr[k0 + 1] - pr[k0]));
+            int q = -1;
+            for (int k = NK - 2; k >= k0; k--)
+                if (pr[k] >= half && pr[k + 1] < half) {
+                    q = k;
+                    break;
+                }
+            if (q < 0)
+                break;
+            double en = step * (q + K0 + (pr[q] - half) / (pr[q] - pr[q + 1] + 1e-12f));
+            int settled = fabs(en - e) < 0.05;
+            e = es = en;
+            if (settled)
+                break;
+        }
+        /* and no more than 1 px inside the departure's foot */
+        double foot = step * (kd + K0 + (pr[kd] - T) / (pr[kd] - pr[kd + 1] + 1e-12f));
+        e = fmax(es, foot - 1.0);
+        if (cut) { /* not back out onto a protrusion that the minimum width cut off */
+            int cx = (int)lround((xy[2 * i] + ox + e * nx + 0.5) / sx - 0.5),
+                cy = (int)lround((xy[2 * i + 1] + oy + e * ny + 0.5) / sy - 0.5);
+            if (cx >= 0 && cy >= 0 && cx < w && cy < h && cut[(size_t)cy * w + cx])
+                continue;
+        }
+        if (e >= 1.25 && e <= 11) {
+            off[2 * i] = e * nx;
+            off[2 * i + 1] = e * ny;
+        }
+    }
+    /* per component the 9-point median, and the 5-point mean of it where longer */
+    double *med = malloc(2 * n * sizeof *med);
+    size_t cnt = 0;
+    if (med) {
+        for (size_t i = 0; i < n; i++)
+            for (int c = 0; c < 2; c++) {
+                double w[9];
+                for (int t = -4; t <= 4; t++)
+                    w[t + 4] = off[2 * ((i + n + (size_t)(t + (int)n)) % n) + c];
+                for (int u = 1; u < 9; u++)
+                    for (int v = u; v > 0 && w[v - 1] > w[v]; v--) {
+                        double tmp = w[v];
+                        w[v] = w[v - 1];
+                        w[v - 1] = tmp;
+                    }
+                med[2 * i + c] = w[4];
+            }
+        for (size_t i = 0; i < n; i++) {
+            double mx = 0, my = 0;
+            for (int t = -2; t <= 2; t++) {
+                size_t j = (i + n + (size_t)(t + (int)n)) % n;
+                mx += med[2 * j] / 5;
+                my += med[2 * j + 1] / 5;
+            }
+            if (hypot(mx, my) < hypot(med[2 * i], med[2 * i + 1])) {
+                mx = med[2 * i];
+                my = med[2 * i + 1];
+            }
+            off[2 * i] = mx;
+            off[2 * i + 1] = my;
+        }
+        for (size_t i = 0; i < n; i++) {
+            xy[2 * i] += off[2 * i];
+            xy[2 * i + 1] += off[2 * i + 1];
+            cnt += off[2 * i] != 0 || off[2 * i + 1] != 0;
+        }
+    }
+    free(med);
+    free(off);
+    return cnt;
+}
+
 /* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
  * points on (a knot the snake or the polish tied, a pixel or two across), the points
  * between go and the crossing takes their place. Returns the new count. */
@@ -1784,6 +2037,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         pocket = add > 0;
         area += add;
     }
+    if (!out->from_alpha && mask_close) { /* (after the pockets: their lines are the band's) */
+        out->slit_px = close_slits(mask, w, h, 6, 24, mcopy);
+        area += out->slit_px;
+    }
     out->area_frac = (double)area / n;
     if (out->area_frac < p.min_area_frac) {
         st = MC_ERR_NUMERIC;
@@ -1812,6 +2069,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (size_t i = 0; i < n; i++)
             if (D.data[i] > 0.5f)
                 f.data[i] = 0;
+    for (size_t i = 0; i < n; i++) /* (and mcopy keeps where it was, for reach_outer_step) */
+        mcopy[i] = opened && D.data[i] > 0.5f;
     if (fband.on) /* nor the floor strip's */
         for (int y = fband.y0 - 2; y <= fband.y1 + 2; y++)
             for (int x = fband.x0; x <= fband.x1 && y >= 0 && y < h; x++)
@@ -1928,6 +2187,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
+        if (!out->from_alpha && !p.keep_shadow && mask_close)
+            out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
         if (pocket)
             nr = snap_to_chroma(res, nr, snapy, rw);
         nr = cut_loops(res, nr, 40);

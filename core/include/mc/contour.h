@@ -189,6 +189,9 @@ typedef struct mc_contour_result {
                                  percentile, colour distance in [0, 1]; no alpha, no plate):
                                  under 0.03 a plain studio backdrop, above it a scene (a wall,
                                  a street) that a segmentation should find the object in */
+    size_t departed; /* points moved out to where the frame departs from the backdrop (a thin
+                        sliver on a top that the edge map shows no ridge for) */
+    size_t slit_px;  /* working pixels of thin slits along a band filled into the mask */
     double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
     int debug_w, debug_h;  /* with keep_debug: working-resolution planes, owned */
     float *debug_edge, *debug_u, *debug_v, *debug_mask;

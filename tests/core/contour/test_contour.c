@@ -192,6 +192,59 @@ static void grey_band_seeds(void **state)
     assert_true(met >= GREY_BAND_MET);
 }
 
+/* one grey frame with shadow and band (and a contact shadow if asked), scored and
+ * printed, the floor asserted; *slit and *departed get the contour's counts */
+static void grey_case(int style, unsigned seed, int contact, size_t *slit, size_t *departed)
+{
+    studio p = {1280, 720, style, 1, seed, 1, 1, 90, 0.008, 0.7, 0, 0, contact};
+    studio_frame f;
+    assert_true(studio_render(&p, &f));
+    mc_plane ch[3];
+    studio_planes(&f, 1280, 720, ch);
+    mc_contour_result r;
+    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
+    studio_score sc = studio_compare(&f, r.xy, r.count);
+    print_message("%-9s grey seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out\n",
+                  style_name[style], seed, contact ? " contact" : "", sc.mean, sc.p95, sc.max, r.slit_px, r.departed);
+    assert_int_equal(crossings(r.xy, r.count), 0);
+    assert_true(sc.mean < 0.5);
+    assert_true(sc.p95 < 1.0);
+    assert_true(sc.max < 3.0);
+    *slit = r.slit_px;
+    *departed = r.departed;
+    mc_contour_result_free(&r);
+    studio_free(&f);
+}
+
+/* A grey SUV whose band runs out through its tail at the backdrop's brightness: the
+ * mask had a slit along the band, 1-4 working px thick and a third of the body long,
+ * and the snake followed it in (mean 12-17 px, max 134-140 px, before). The slit is
+ * filled now. */
+static void band_slit(void **state)
+{
+    (void)state;
+    for (unsigned seed = 338; seed <= 339; seed++)
+        for (int contact = 0; contact < 2; contact++) {
+            size_t slit, departed;
+            grey_case(2, seed, contact, &slit, &departed);
+            assert_true(slit > 0);
+        }
+}
+
+/* A grey sedan's and coupe's deck under a band as bright as the backdrop, with a
+ * contact shadow (seed 306): a sliver 3-4 px thick, a few levels off the backdrop, too
+ * thin for the pocket fill; the polish stopped on the band's falloff (3.5 and 4.2 px,
+ * before). The points there move out to where the frame departs from the backdrop. */
+static void thin_sliver(void **state)
+{
+    (void)state;
+    for (int style = 0; style < 4; style += 3) {
+        size_t slit, departed;
+        grey_case(style, 306, 1, &slit, &departed);
+        assert_true(departed > 0);
+    }
+}
+
 static void clean_frames_meet_the_floor(void **state)
 {
     (void)state;
@@ -396,7 +449,8 @@ int main(void)
         cmocka_unit_test(grey_bodies),                 cmocka_unit_test(soft_shadow),
         cmocka_unit_test(antenna),                     cmocka_unit_test(background_plate),
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
-        cmocka_unit_test(contact_shadow),
+        cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
+        cmocka_unit_test(thin_sliver),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
