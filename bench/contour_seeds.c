@@ -2,12 +2,15 @@
  * ground truth): for each case, how many frames meet the issue's floor (mean < 0.5 px,
  * p95 < 1 px, max < 3 px), the worst mean, p95 and max, and the frames that miss it.
  * The tests assert the floor on fixed seeds; this prints how far it holds beyond them.
- * usage: contour_seeds [FIRST_SEED [COUNT]]   (default 300 30: seeds 300-329 per style)
+ * usage: contour_seeds [FIRST_SEED [COUNT [grey]]]   (default 300 30: seeds 300-329 per style;
+ * grey: only the grey bodies' frames with shadow and band, and with a contact shadow too,
+ * the open case)
  * cases: clay and dark bodies with a soft shadow and a specular band; grey bodies with
  * both (the band meets the outline at the backdrop's brightness); a contact shadow under
  * all three colours; clean frames (no shadow, no band). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "common_studio.h"
 
@@ -19,15 +22,21 @@ typedef struct sweep_case {
 int main(int argc, char **argv)
 {
     unsigned first = argc > 1 ? (unsigned)atoi(argv[1]) : 300, count = argc > 2 ? (unsigned)atoi(argv[2]) : 30;
-    static const sweep_case cases[] = {
+    int grey_only = argc > 3 && strcmp(argv[3], "grey") == 0;
+    static const sweep_case all_cases[] = {
         {"clay and dark, shadow and band", {0, 2, 0}, 2, 1, 1, 0},
         {"grey, shadow and band", {1, 0, 0}, 1, 1, 1, 0},
         {"contact shadow, all colours", {0, 1, 2}, 3, 1, 1, 1},
         {"clean, all colours", {0, 1, 2}, 3, 0, 0, 0},
+    }, grey_cases[] = {
+        {"grey, shadow and band", {1, 0, 0}, 1, 1, 1, 0},
+        {"grey, contact shadow too", {1, 0, 0}, 1, 1, 1, 1},
     };
+    const sweep_case *cases = grey_only ? grey_cases : all_cases;
+    size_t ncases = grey_only ? 2 : 4;
     static const char *const style_name[4] = {"sedan", "hatchback", "SUV", "coupe"};
     printf("seeds %u-%u per style and colour, 1280 x 720\n", first, first + count - 1);
-    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    for (size_t k = 0; k < ncases; k++) {
         const sweep_case *c = &cases[k];
         int met = 0, all = 0;
         double wm = 0, wp = 0, wx = 0;

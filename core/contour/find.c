@@ -27,6 +27,18 @@ void mc_contour_result_free(mc_contour_result *r)
     memset(r, 0, sizeof *r);
 }
 
+/* The first and last rows of a 0/1 mask with a pixel set (both -1 for an empty one) */
+static void mask_rows(const unsigned char *m, int w, int h, int *y0, int *y1)
+{
+    *y0 = *y1 = -1;
+    for (int y = 0; y < h; y++)
+        if (memchr(m + (size_t)y * w, 1, (size_t)w)) {
+            if (*y0 < 0)
+                *y0 = y;
+            *y1 = y;
+        }
+}
+
 /* A highlight band as bright as the backdrop, where it runs out through the outline,
  * cuts a slit into the mask: a thin run of backdrop along the band, which the snake
  * would follow in. Per column, a gap of up to `gap` rows with the object above and below
@@ -36,13 +48,8 @@ void mc_contour_result_free(mc_contour_result *r)
  * (open_floor_gaps). tmp: w * h bytes. Returns the pixels filled. */
 static size_t close_slits(unsigned char *m, int w, int h, int gap, int len, unsigned char *tmp)
 {
-    int y0 = -1, y1 = -1;
-    for (int y = 0; y < h; y++)
-        if (memchr(m + (size_t)y * w, 1, (size_t)w)) {
-            if (y0 < 0)
-                y0 = y;
-            y1 = y;
-        }
+    int y0, y1;
+    mask_rows(m, w, h, &y0, &y1);
     if (y0 < 0)
         return 0;
     int ylim = y0 + (int)(0.6 * (y1 - y0));
@@ -1033,6 +1040,20 @@ static void colour_at(const mc_plane *ch, int nc, double x, double y, float *c)
     }
 }
 
+/* The luminance (the channels' mean) at (x, y) + s (nx, ny) of the frame ch, averaged
+ * over 7 px along (tx, ty) */
+static float luma_across(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double tx, double ty,
+                         double s)
+{
+    float acc = 0, c[4];
+    for (int t = -3; t <= 3; t++) {
+        colour_at(ch, nc, x + s * nx + t * tx, y + s * ny + t * ty, c);
+        for (int q = 0; q < nc; q++)
+            acc += c[q];
+    }
+    return acc / (7 * nc);
+}
+
 /* A grey body's top under a band as bright as the backdrop can leave a sliver of a few
  * pixels, the body a few levels off the backdrop, between the true outline and the
  * band's falloff: too thin or too faint for fill_pockets, and with no ridge of its own
@@ -1091,19 +1112,13 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
          * chroma at half, bled a pixel or two past an edge); the ramp test's samples
          * first (3 and 1.5 px in, 1.5 px out, the backdrop's): most points fail it */
         float pr[NK], lb = 0, noise = 0;
+        const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
         for (int k = 0; k < NK; k++) {
             if (k == 1 || k == 4)
                 k = k == 1 ? 3 : 9;
             else if (k == 10)
                 k = KB - K0;
-            float acc = 0, c[4];
-            for (int t = -3; t <= 3; t++) {
-                colour_at(ch, nc, xy[2 * i] + ox + (k + K0) * step * nx + t * tx,
-                          xy[2 * i + 1] + oy + (k + K0) * step * ny + t * ty, c);
-                for (int q = 0; q < nc; q++)
-                    acc += c[q];
-            }
-            pr[k] = acc / (7 * nc);
+            pr[k] = luma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step);
         }
         for (int k = KB - K0; k < NK; k++)
             lb += pr[k] / (K1 - KB + 1);
@@ -1111,18 +1126,9 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
         /* only on a ramp that still rises inwards */
         if (dl < 4.0f / 255 || !(sg * (pr[0] - pr[3]) > 0.35f * sg * (pr[3] - pr[9])))
             continue;
-        for (int k = 1; k < KB - K0; k++) {
-            if (k == 3 || k == 9)
-                continue;
-            float acc = 0, c[4];
-            for (int t = -3; t <= 3; t++) {
-                colour_at(ch, nc, xy[2 * i] + ox + (k + K0) * step * nx + t * tx,
-                          xy[2 * i + 1] + oy + (k + K0) * step * ny + t * ty, c);
-                for (int q = 0; q < nc; q++)
-                    acc += c[q];
-            }
-            pr[k] = acc / (7 * nc);
-        }
+        for (int k = 1; k < KB - K0; k++)
+            if (k != 3 && k != 9)
+                pr[k] = luma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step);
         for (int k = 0; k < NK; k++)
             pr[k] = sg * (pr[k] - lb);
         for (int k = KB - K0; k < NK; k++)
@@ -2023,13 +2029,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         memset(mtmp, 0, n);
         size_t add = 0;
         /* the sides only over the object's upper half: a shadow lies on the floor below */
-        int r0 = -1, r1 = -1;
-        for (int y = 0; y < h; y++)
-            if (memchr(mask + (size_t)y * w, 1, (size_t)w)) {
-                if (r0 < 0)
-                    r0 = y;
-                r1 = y;
-            }
+        int r0, r1;
+        mask_rows(mask, w, h, &r0, &r1);
         int u_end = r0 < 0 ? 0 : r0 + (r1 - r0) / 2;
         for (int dir = 0; dir < 3; dir++)
             add += fill_pockets(mask, wc, wb, nc, g_pocket, g_chroma, dir, u_end, yt, ypk, ycr, hb, pcc, mtmp, plines,

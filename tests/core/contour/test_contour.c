@@ -7,9 +7,12 @@
  * 24 frames of grey_band_seeds, on the soft_shadow ones and on 40 more (seeds 300-309,
  * GREY_BAND_MAX_PX, GREY_BAND_MET), but not yet for every seed. The sliver that the
  * band takes out of the mask along a deck or a hood is found by its chroma
- * (the body's tint, where its brightness is the backdrop's); where the body has
- * almost none there (under 4/255), the contour keeps to the band's edge, up to 10 px
- * inside over seeds 300-329 (recorded in the issue note, not hidden here). Every
+ * (the body's tint, where its brightness is the backdrop's), and a thinner one by the
+ * frame's outermost departure from the backdrop (thin_sliver); a band that runs out
+ * through the outline leaves a slit in the mask, filled (band_slit). Where the sliver
+ * differs from the backdrop by 1-3/255 in every channel, the contour keeps to the band's
+ * edge, up to 7-8 px inside (seed 310; `contour_seeds 300 40 grey`: 6 of 320 frames past
+ * 3 px, recorded in the issue note, not hidden here). Every
  * contour is a simple polygon (no knot). A thin antenna is in the contour unless a
  * minimum width cuts it off. Bad frames: blank, noise only, an object
  * touching the border, a cut-out with alpha. */
@@ -22,9 +25,9 @@
 #include "../../common_studio.h"
 
 /* the grey body's band where it runs along the outline, seeds 300-309: every frame
- * meets the 3 px floor now (worst 2.27 px); over seeds 300-329, seed 310's sedan and
- * coupe do not (10.3 and 9.1 px: their sliver has neither the body's brightness nor
- * its tint) */
+ * meets the 3 px floor (worst 2.48 px); seed 310's sedan and coupe do not (8.1 and 7.1
+ * px, 10.3 and 9.1 before the outer step: their sliver has neither the body's brightness
+ * nor its tint) */
 #define GREY_BAND_MAX_PX 3.0
 #define GREY_BAND_MET 40
 
@@ -114,10 +117,12 @@ static void specular_band(void **state)
  * of a circle fitted to the contour on its lower flanks (before it, a point or two where
  * the strip's end met the tyre were 4-7 px off). The whole floor holds on 36 frames
  * (seeds 400-411 and 420-443), and on a grey coupe's notch at its band's end. */
-/* one frame with a contact shadow, scored and printed, the floor asserted */
-static double contact_frame(int style, int colour, unsigned seed)
+/* one frame with shadow and band (and a contact shadow if asked), scored and printed,
+ * the floor asserted; returns the max, and *slit and *departed (may be NULL) get the
+ * contour's counts */
+static double scored_case(int style, int colour, unsigned seed, int contact, size_t *slit, size_t *departed)
 {
-    studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, 1};
+    studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, contact};
     studio_frame f;
     assert_true(studio_render(&p, &f));
     mc_plane ch[3];
@@ -125,14 +130,25 @@ static double contact_frame(int style, int colour, unsigned seed)
     mc_contour_result r;
     assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
     studio_score sc = studio_compare(&f, r.xy, r.count);
-    print_message("%-9s %-4s seed %u with a contact shadow: mean %.3f p95 %.3f max %.2f px\n", style_name[style],
-                  colour_name[colour], seed, sc.mean, sc.p95, sc.max);
+    print_message("%-9s %-4s seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out\n",
+                  style_name[style], colour_name[colour], seed, contact ? " with a contact shadow" : "", sc.mean, sc.p95,
+                  sc.max, r.slit_px, r.departed);
+    assert_int_equal(crossings(r.xy, r.count), 0);
     assert_true(sc.mean < 0.5);
     assert_true(sc.p95 < 1.0);
     assert_true(sc.max < 3.0);
+    if (slit)
+        *slit = r.slit_px;
+    if (departed)
+        *departed = r.departed;
     mc_contour_result_free(&r);
     studio_free(&f);
     return sc.max;
+}
+
+static double contact_frame(int style, int colour, unsigned seed)
+{
+    return scored_case(style, colour, seed, 1, NULL, NULL);
 }
 
 static void contact_shadow(void **state)
@@ -192,30 +208,6 @@ static void grey_band_seeds(void **state)
     assert_true(met >= GREY_BAND_MET);
 }
 
-/* one grey frame with shadow and band (and a contact shadow if asked), scored and
- * printed, the floor asserted; *slit and *departed get the contour's counts */
-static void grey_case(int style, unsigned seed, int contact, size_t *slit, size_t *departed)
-{
-    studio p = {1280, 720, style, 1, seed, 1, 1, 90, 0.008, 0.7, 0, 0, contact};
-    studio_frame f;
-    assert_true(studio_render(&p, &f));
-    mc_plane ch[3];
-    studio_planes(&f, 1280, 720, ch);
-    mc_contour_result r;
-    assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
-    studio_score sc = studio_compare(&f, r.xy, r.count);
-    print_message("%-9s grey seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out\n",
-                  style_name[style], seed, contact ? " contact" : "", sc.mean, sc.p95, sc.max, r.slit_px, r.departed);
-    assert_int_equal(crossings(r.xy, r.count), 0);
-    assert_true(sc.mean < 0.5);
-    assert_true(sc.p95 < 1.0);
-    assert_true(sc.max < 3.0);
-    *slit = r.slit_px;
-    *departed = r.departed;
-    mc_contour_result_free(&r);
-    studio_free(&f);
-}
-
 /* A grey SUV whose band runs out through its tail at the backdrop's brightness: the
  * mask had a slit along the band, 1-4 working px thick and a third of the body long,
  * and the snake followed it in (mean 12-17 px, max 134-140 px, before). The slit is
@@ -225,8 +217,8 @@ static void band_slit(void **state)
     (void)state;
     for (unsigned seed = 338; seed <= 339; seed++)
         for (int contact = 0; contact < 2; contact++) {
-            size_t slit, departed;
-            grey_case(2, seed, contact, &slit, &departed);
+            size_t slit;
+            scored_case(2, 1, seed, contact, &slit, NULL);
             assert_true(slit > 0);
         }
 }
@@ -239,8 +231,8 @@ static void thin_sliver(void **state)
 {
     (void)state;
     for (int style = 0; style < 4; style += 3) {
-        size_t slit, departed;
-        grey_case(style, 306, 1, &slit, &departed);
+        size_t departed;
+        scored_case(style, 1, 306, 1, NULL, &departed);
         assert_true(departed > 0);
     }
 }
