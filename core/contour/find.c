@@ -1071,7 +1071,7 @@ static float luma_across(const mc_plane *ch, int nc, double x, double y, double 
  * 2 px inside the estimate, refined until it settles (a step's settles on the step, a
  * sliver's on the sliver's), and no more than 1 px inside the departure's foot (a
  * falloff from the outline with no step of its own walks the search down the ramp). An
- * edge 1.25 to 11 px out moves the point there, unless that lands on a protrusion the
+ * edge 1.25 to 8 px out moves the point there, unless that lands on a protrusion the
  * minimum width cut off (cut: working resolution w x h, scales sx, sy; may be NULL).
  * The moves, as vectors (a point at a kink takes its neighbours' move, not theirs along
  * its own normal), go through a 9-point median per component (a point without a move
@@ -1176,7 +1176,7 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
             if (cx >= 0 && cy >= 0 && cx < w && cy < h && cut[(size_t)cy * w + cx])
                 continue;
         }
-        if (e >= 1.25 && e <= 11) {
+        if (e >= 1.25 && e <= 8) {
             off[2 * i] = e * nx;
             off[2 * i + 1] = e * ny;
         }

@@ -11,7 +11,7 @@
  * frame's outermost departure from the backdrop (thin_sliver); a band that runs out
  * through the outline leaves a slit in the mask, filled (band_slit). Where the sliver
  * differs from the backdrop by 1-3/255 in every channel, the contour keeps to the band's
- * edge, up to 7-8 px inside (seed 310; `contour_seeds 300 40 grey`: 6 of 320 frames past
+ * edge, up to 10 px inside (seed 310; `contour_seeds 300 40 grey`: 7 of 320 frames past
  * 3 px, recorded in the issue note, not hidden here). Every
  * contour is a simple polygon (no knot). A thin antenna is in the contour unless a
  * minimum width cuts it off. Bad frames: blank, noise only, an object
@@ -25,9 +25,8 @@
 #include "../../common_studio.h"
 
 /* the grey body's band where it runs along the outline, seeds 300-309: every frame
- * meets the 3 px floor (worst 2.48 px); seed 310's sedan and coupe do not (8.1 and 7.1
- * px, 10.3 and 9.1 before the outer step: their sliver has neither the body's brightness
- * nor its tint) */
+ * meets the 3 px floor; seed 310's sedan and coupe do not (10.3 and 7.1 px, 10.3 and 9.1
+ * before the outer step: their sliver has neither the body's brightness nor its tint) */
 #define GREY_BAND_MAX_PX 3.0
 #define GREY_BAND_MET 40
 
