@@ -1134,8 +1134,8 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
         for (int k = KB - K0; k < NK; k++)
             noise += pr[k] * pr[k];
         noise = sqrtf(noise / (K1 - KB + 1));
-        /* the outermost departure: from 5.5 px out inwards, the first sample past T with
-         * the next 1 px inwards past it too */
+        /* the outermost departure: from 11.5 px out inwards (short of the backdrop's
+         * samples), the first sample past T with the next 1 px inwards past it too */
         float T = fmaxf(fmaxf(4 * noise, 3.0f / 255), 0.05f * dl);
         int kd = -1;
         for (int k = KB - K0 - 1; k >= 2; k--)
@@ -2070,8 +2070,9 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         for (size_t i = 0; i < n; i++)
             if (D.data[i] > 0.5f)
                 f.data[i] = 0;
-    for (size_t i = 0; i < n; i++) /* (and mcopy keeps where it was, for reach_outer_step) */
-        mcopy[i] = opened && D.data[i] > 0.5f;
+    if (opened) /* (and mcopy keeps where it was, for reach_outer_step) */
+        for (size_t i = 0; i < n; i++)
+            mcopy[i] = D.data[i] > 0.5f;
     if (fband.on) /* nor the floor strip's */
         for (int y = fband.y0 - 2; y <= fband.y1 + 2; y++)
             for (int x = fband.x0; x <= fband.x1 && y >= 0 && y < h; x++)
