@@ -176,13 +176,7 @@ static int run_job(const char *cmd, run_args *a)
     a->o.fit.rigid_sets = a->rigid;
     a->o.fit.rigid_set_count = a->rigid_count;
     double t0 = mc_now_ms();
-    image_job *ij = calloc(1, sizeof *ij);
-    if (!ij) {
-        free(pins);
-        fprintf(stderr, "morphcam %s: out of memory\n", cmd);
-        return exit_for(MC_ERR_NOMEM);
-    }
-    ij->path = a->image;
+    image_job job = {a->image, {0}, MC_OK, 0, {0}}, *ij = &job; /* joined before it goes */
     pthread_t reader;
     int threaded = pthread_create(&reader, NULL, image_job_run, ij) == 0;
     mc_pipeline p;
@@ -194,7 +188,6 @@ static int run_job(const char *cmd, run_args *a)
     if (st) {
         fprintf(stderr, "morphcam %s: %s\n", cmd, msg);
         mc_image_free(&ij->im);
-        free(ij);
         free(pins);
         return exit_for(st);
     }
@@ -211,12 +204,10 @@ static int run_job(const char *cmd, run_args *a)
     double ms_image = ij->ms;
     if (st) {
         fprintf(stderr, "morphcam %s: %s\n", cmd, ij->msg);
-        free(ij);
         mc_pipeline_close(&p);
         free(pins);
         return exit_for(st);
     }
-    free(ij);
     st = mc_pipeline_frame(&p, &im, a->image, msg, sizeof msg);
     int code = 0;
     if (st && st != MC_ERR_NUMERIC) {
