@@ -9,6 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* a level of this many cells or more runs its sweeps on every thread: at 8k cells a
+ * sweep is some 10 us of work, still well over the team's start (level 1 of a 640x360
+ * frame, 57 600 cells, ran on one thread with a threshold of 60 000: 1 ms more) */
+#define MC_GVF_PAR_CELLS 8192
+
 /* the mirrored index of Xu and Prince's BoundMirrorExpand: ghost -1 is pixel 1 */
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("O3")
@@ -141,7 +146,7 @@ static void smooth_jacobi(level *L, int sweeps)
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
     for (int s = 0; s < sweeps; s++) {
-#pragma omp parallel for schedule(static) if ((size_t)w * h > 60000)
+#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
         for (int y = 0; y < h; y++) {
             const int ym = mir(y - 1, h), yp = mir(y + 1, h);
             size_t o = (size_t)y * w;
@@ -174,7 +179,7 @@ static void smooth_gs(level *L, int sweeps)
     const float mu = (float)L->mu;
     for (int s = 0; s < sweeps; s++)
         for (int colour = 0; colour < 2; colour++) {
-#pragma omp parallel for schedule(static) if ((size_t)w * h > 60000)
+#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
             for (int y = 0; y < h; y++) {
                 const int ym = mir(y - 1, h), yp = mir(y + 1, h);
                 float *u = L->u + (size_t)y * w, *v = L->v + (size_t)y * w;
@@ -210,7 +215,7 @@ static double residual(level *L, int want_max)
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
     double worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst) if ((size_t)w * h > 60000)
+#pragma omp parallel for schedule(static) reduction(max : worst) if ((size_t)w * h > MC_GVF_PAR_CELLS)
     for (int y = 0; y < h; y++) {
         const int ym = mir(y - 1, h), yp = mir(y + 1, h);
         const size_t o = (size_t)y * w;
@@ -258,7 +263,7 @@ static double residual(level *L, int want_max)
 /* average of the (up to) four fine cells under each coarse cell */
 static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw, int ch)
 {
-#pragma omp parallel for schedule(static) if ((size_t)cw * ch > 60000)
+#pragma omp parallel for schedule(static) if ((size_t)cw * ch > MC_GVF_PAR_CELLS)
     for (int Y = 0; Y < ch; Y++) {
         const float *r0 = fine + (size_t)(2 * Y) * fw;
         float *out = coarse + (size_t)Y * cw;
@@ -295,7 +300,7 @@ static void prolong_add(const level *L, const float *coarse, int cw, int ch, flo
 {
     const int *xa = L->xa, *xb = L->xb;
     const float *tx = L->tx;
-#pragma omp parallel for schedule(static) if ((size_t)fw * fh > 60000)
+#pragma omp parallel for schedule(static) if ((size_t)fw * fh > MC_GVF_PAR_CELLS)
     for (int y = 0; y < fh; y++) {
         int Y = y >> 1, lo = (y & 1) ? Y : Y - 1;
         float ty = (y & 1) ? 0.25f : 0.75f;
@@ -345,7 +350,7 @@ static void vcycle(level *Ls, int l, int nl)
 static void fine_setup(const mc_plane *f, level *L0)
 {
     const int w = f->w, h = f->h;
-#pragma omp parallel for schedule(static) if ((size_t)w * h > 60000)
+#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             const float *r = f->data + (size_t)y * f->stride;

@@ -422,6 +422,8 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
     }
     const double step = 0.25;
     int ns = (int)(reach / step);
+    /* each point's profile on its own (the points in parallel; they only read xy) */
+#pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
         size_t a = (i + n - 1) % n, b = (i + 1) % n;
         double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
@@ -470,6 +472,7 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
     }
     /* a 7-point median of the offsets: a noisy pixel, or two or three points caught
      * on a highlight band's edge, cannot pull the contour away */
+#pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
         double w[9];
         int m = 0;
@@ -495,6 +498,7 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
         free(off); free(med); free(ok);
         return MC_ERR_NOMEM;
     }
+#pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
         size_t a = (i + n - 1) % n, b = (i + 1) % n;
         double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
