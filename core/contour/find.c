@@ -259,6 +259,8 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
      * so does the shadow's side of a sharp edge (it blends into a dark tyre) */
     for (int pass = 0; pass < 4; pass++) {
         size_t marked = 0;
+        /* (a pixel reads its neighbours' cand, which only the loop after writes) */
+#pragma omp parallel for schedule(static) reduction(+ : marked)
         for (int y = 1; y < h - 1; y++)
             for (int x = 1; x < w - 1; x++) {
                 size_t i = (size_t)y * w + x;
@@ -269,7 +271,10 @@ static size_t remove_shadow(unsigned char *mask, const mc_plane *wc, int nc, con
                     marked++;
                 }
             }
-        for (size_t i = 0; i < (size_t)w * h && marked; i++)
+        if (!marked)
+            continue;
+#pragma omp parallel for schedule(static) reduction(+ : removed)
+        for (size_t i = 0; i < (size_t)w * h; i++)
             if (pre[i] == 2 && mask[i]) {
                 mask[i] = 0;
                 cand[i] = 2;

@@ -3,6 +3,7 @@
  * solver of the linear system that iteration converges to.
  * Depends on mc/contour.h and libm. */
 #include "mc/contour.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -132,7 +133,7 @@ static inline void gs_point(float *u, float *v, const float *un, const float *us
 /* weighted Jacobi (omega 0.8) into the residual planes, swapped back: contiguous rows
  * the compiler vectorises, for the large levels */
 #define OMEGA 0.8f
-static void jacobi_row(const float *restrict u, const float *restrict un, const float *restrict us,
+MC_VEC static void jacobi_row(const float *restrict u, const float *restrict un, const float *restrict us,
                        const float *restrict r, const float *restrict id, float *restrict o, int w, float mu)
 {
     o[0] = (1 - OMEGA) * u[0] + OMEGA * (r[0] + mu * (2 * u[1] + un[0] + us[0])) * id[0];
@@ -201,7 +202,7 @@ static void smooth_gs(level *L, int sweeps)
 
 /* one row's interior residual, r - (b + 4 mu) u + mu (sum of the 4 neighbours), with
  * restrict pointers so that it vectorises */
-static void residual_row(const float *restrict u, const float *restrict un, const float *restrict us,
+MC_VEC static void residual_row(const float *restrict u, const float *restrict un, const float *restrict us,
                          const float *restrict b, const float *restrict r, float *restrict e, int w, float mu)
 {
     for (int x = 1; x < w - 1; x++)

@@ -298,6 +298,7 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
         enum { BINS = 1024 };
         size_t hist[BINS] = {0}, tot = 0;
         float mmax = 0;
+#pragma omp parallel for schedule(static) reduction(max : mmax)
         for (int y = 0; y < u->h; y++)
             for (int x = 0; x < u->w; x++) {
                 float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
@@ -305,13 +306,22 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
                 if (m > mmax)
                     mmax = m;
             }
-        for (int y = 0; y < u->h && mmax > 0; y++)
-            for (int x = 0; x < u->w; x++) {
-                float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
-                int k = (int)(sqrtf(a * a + b * b) / mmax * (BINS - 1));
-                hist[k]++;
-                tot++;
-            }
+        /* (each thread's histogram of its rows, then their sum: the same counts) */
+#pragma omp parallel if (mmax > 0)
+        {
+            size_t mine[BINS] = {0};
+#pragma omp for schedule(static) nowait
+            for (int y = 0; y < u->h; y++)
+                for (int x = 0; x < u->w; x++) {
+                    float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
+                    mine[(int)(sqrtf(a * a + b * b) / mmax * (BINS - 1))]++;
+                }
+#pragma omp critical(mc_snake_hist)
+            for (int k = 0; k < BINS; k++)
+                hist[k] += mine[k];
+        }
+        for (int k = 0; k < BINS && mmax > 0; k++)
+            tot += hist[k];
         size_t acc = 0;
         int k = 0;
         for (; k < BINS && acc < 0.99 * tot; k++)
@@ -339,6 +349,9 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
         double orient = signed_area(tmp, n) > 0 ? 1 : -1;
         for (int k = 0; k < 10 && it < p.max_iterations; k++, it++) {
             double taper = 1.0 - 0.85 * (double)it / p.max_iterations;
+            /* without a balloon each point's step reads only its own position: the
+             * points in parallel (the balloon reads its neighbours' new ones) */
+#pragma omp parallel for schedule(static) if (p.balloon == 0 && n > 512)
             for (size_t i = 0; i < n; i++) {
                 double fu = sample(u, X[i], Y[i]) * fscale, fv = sample(v, X[i], Y[i]) * fscale;
                 double m = sqrt(fu * fu + fv * fv);
