@@ -1444,9 +1444,11 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
 
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
  * brightness there is no edge for a few pixels, and the contour dips in to the band's
- * edge and comes back out. Such a dip is short (at most span points), goes 1.5 px or
- * more inside the curve that carries on from its flanks (a cubic Hermite from the
- * straight run before it to the one after, tangent to both), and lies nowhere more
+ * edge and comes back out. Such a dip is short (at most 24 px of points; 40 on the
+ * object's top, where the chord faces up within some 70 degrees over the upper half),
+ * goes 1.5 px or more inside the curve that carries on from its flanks (a cubic
+ * Hermite from the straight run before it to the one after, tangent to both: straight
+ * to 0.6 px, 0.9 on the top), and lies nowhere more
  * than 0.5 px outside that curve; the flanks turn towards the object or not at all (a
  * concave corner, such as a windscreen's foot, is the outline's own). The dip's
  * points give way to the curve's, about spacing apart. Points marked in keep (may be
@@ -1454,7 +1456,7 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
  * the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
-    const int F = 6, S = (int)(24 / spacing + 0.5), E = 5, M = 32;
+    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), E = 5, M = 32;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
@@ -1464,6 +1466,12 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         A += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
     }
     const double sg = A > 0 ? 1 : -1;
+    double ylo = xy[1], yhi = xy[1];
+    for (size_t i = 1; i < n; i++) {
+        ylo = fmin(ylo, xy[2 * i + 1]);
+        yhi = fmax(yhi, xy[2 * i + 1]);
+    }
+    const double ymid = 0.5 * (ylo + yhi);
     unsigned char *dent = malloc(n);
     double *rot = malloc(2 * n * sizeof *rot), *out = malloc(2 * (n + 64) * sizeof *out);
     if (!dent || !rot || !out) {
@@ -1510,15 +1518,22 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
             k++;
             continue;
         }
+        /* a dip on the object's top (its chord faces up, over the upper half) may be
+         * longer and its flanks rougher: there the band runs along a deck or a roof and
+         * meets the outline over a long stretch, and no arch or tyre is near */
+        double cx = P[2 * (k + F)] - P[2 * (k - F)], cy = P[2 * (k + F) + 1] - P[2 * (k - F) + 1];
+        int top = sg * cx >= 0.3 * hypot(cx, cy) && P[2 * k + 1] < ymid;
+        const int Sg = top ? ST : S;
+        const double flat = top ? 0.9 : 0.6;
         long g0 = k, g1 = k;
-        for (long q = k + 1; q < (long)n - R && q - g1 <= S / 2 && q - g0 <= S; q++)
+        for (long q = k + 1; q < (long)n - R && q - g1 <= Sg / 2 && q - g0 <= Sg; q++)
             if (dent[q] == 1)
                 g1 = q;
         double best = 0;
         long bi = -1, bj = -1;
         double bT[4] = {0, 0, 0, 0};
         for (long i = g0 - 1; i >= g0 - E && i >= qlast; i--)
-            for (long j = g1 + 1; j - i <= S && j < (long)n - F; j++) {
+            for (long j = g1 + 1; j - i <= Sg && j < (long)n - F; j++) {
                 double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
                 double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
                 double fx = P[2 * (j + F)] - jx, fy = P[2 * (j + F) + 1] - jy, fl = hypot(fx, fy);
@@ -1530,7 +1545,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                 for (long q = 1; q < F && straight; q++) {
                     double db = fabs(bx * (P[2 * (i - q) + 1] - iy) - by * (P[2 * (i - q)] - ix));
                     double df = fabs(fx * (P[2 * (j + q) + 1] - jy) - fy * (P[2 * (j + q)] - jx));
-                    straight = db < 0.6 && df < 0.6;
+                    straight = db < flat && df < flat;
                 }
                 for (long q = i; q <= j && straight; q++)
                     straight = dent[q] != 2;
@@ -1615,7 +1630,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
     return m;
 }
 
-/* Drops excursions: a few points (10 at most) that the polish carried off the outline,
+/* Drops excursions: a few points (11 at most) that the polish carried off the outline,
  * reached by a jump of more than 3 px from the point before them and left by another
  * back to within 3 px of it, or within as many px as points are dropped (the outline
  * runs on about a pixel a point meanwhile), go (a contour about a pixel apart has no
@@ -1631,7 +1646,7 @@ static size_t drop_excursions(double *xy, size_t n)
         m++;
         if (i + 2 >= n || hypot(xy[2 * (i + 1)] - xy[2 * i], xy[2 * (i + 1) + 1] - xy[2 * i + 1]) <= 3)
             continue;
-        for (size_t j = i + 2; j <= i + 11 && j < n; j++)
+        for (size_t j = i + 2; j <= i + 12 && j < n; j++)
             if (hypot(xy[2 * j] - xy[2 * (j - 1)], xy[2 * j + 1] - xy[2 * (j - 1) + 1]) > 3 &&
                 hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]) <= fmax(3, (double)(j - i))) {
                 i = j - 1; /* on from j */

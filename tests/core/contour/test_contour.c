@@ -236,6 +236,22 @@ static void thin_sliver(void **state)
     }
 }
 
+/* Grey bodies whose band meets the outline over a long stretch of the deck or the
+ * tail's top corner, at the backdrop's brightness: the polish followed the band's
+ * falloff there, a dip 7-10 px deep and 20-40 points long with rough flanks (coupes
+ * 310, 435 and 437 and sedan 428, 6.7-8 px before), now bridged from its flanks; and a
+ * coupe whose tail notch was left by a jump after 11 points (seed 333 with a contact
+ * shadow, 10 px before), now dropped as a shorter one was. */
+static void top_dips(void **state)
+{
+    (void)state;
+    static const int cases[5][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1}};
+    double worst = 0;
+    for (int k = 0; k < 5; k++)
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
+    print_message("dips on the top: 5 frames, worst max %.2f px\n", worst);
+}
+
 static void clean_frames_meet_the_floor(void **state)
 {
     (void)state;
@@ -441,7 +457,7 @@ int main(void)
         cmocka_unit_test(antenna),                     cmocka_unit_test(background_plate),
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
-        cmocka_unit_test(thin_sliver),
+        cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
