@@ -307,7 +307,8 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
                     mmax = m;
             }
         /* (each thread's histogram of its rows, then their sum: the same counts) */
-#pragma omp parallel if (mmax > 0)
+        if (mmax > 0)
+#pragma omp parallel
         {
             size_t mine[BINS] = {0};
 #pragma omp for schedule(static) nowait
