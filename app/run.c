@@ -176,18 +176,18 @@ static int run_job(const char *cmd, run_args *a)
     a->o.fit.rigid_sets = a->rigid;
     a->o.fit.rigid_set_count = a->rigid_count;
     double t0 = mc_now_ms();
-    image_job job = {a->image, {0}, MC_OK, 0, {0}}, *ij = &job; /* joined before it goes */
+    image_job job = {a->image, {0}, MC_OK, 0, {0}}; /* joined before it goes */
     pthread_t reader;
-    int threaded = pthread_create(&reader, NULL, image_job_run, ij) == 0;
+    int threaded = pthread_create(&reader, NULL, image_job_run, &job) == 0;
     mc_pipeline p;
     st = mc_pipeline_open(&p, a->tmpl, &a->o, msg, sizeof msg);
     if (threaded)
         pthread_join(reader, NULL);
     else
-        image_job_run(ij);
+        image_job_run(&job);
     if (st) {
         fprintf(stderr, "morphcam %s: %s\n", cmd, msg);
-        mc_image_free(&ij->im);
+        mc_image_free(&job.im);
         free(pins);
         return exit_for(st);
     }
@@ -199,11 +199,11 @@ static int run_job(const char *cmd, run_args *a)
         double unit_mm = (p.tmpl.mesh.frame.unit_m > 0 ? p.tmpl.mesh.frame.unit_m : 0.001) * 1000;
         p.opt.fit.align.units_per_px = a->mm_per_px / unit_mm;
     }
-    mc_image im = ij->im;
-    st = ij->st;
-    double ms_image = ij->ms;
+    mc_image im = job.im;
+    st = job.st;
+    double ms_image = job.ms;
     if (st) {
-        fprintf(stderr, "morphcam %s: %s\n", cmd, ij->msg);
+        fprintf(stderr, "morphcam %s: %s\n", cmd, job.msg);
         mc_pipeline_close(&p);
         free(pins);
         return exit_for(st);

@@ -321,8 +321,7 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
             for (int k = 0; k < BINS; k++)
                 hist[k] += mine[k];
         }
-        for (int k = 0; k < BINS && mmax > 0; k++)
-            tot += hist[k];
+        tot = mmax > 0 ? (size_t)u->w * (size_t)u->h : 0; /* every cell went into a bin */
         size_t acc = 0;
         int k = 0;
         for (; k < BINS && acc < 0.99 * tot; k++)

@@ -1,8 +1,8 @@
 /* MC_VEC marks a hot, vectorisable loop's function: with GCC on x86-64 it is compiled
  * twice, for AVX2 and for the baseline, and the loader picks the one the processor
  * runs (target_clones, an ifunc). AVX2 alone, not FMA: both clones round every
- * operation as the plain C does, so the results are the same bits. Elsewhere it is one
- * plain build. Internal to core/contour. */
+ * operation as the plain C does, so the results are the same bits. Elsewhere, or with
+ * MC_NO_CLONES defined, it is one plain build. Internal to core/contour. */
 #ifndef MC_CONTOUR_VEC_H
 #define MC_CONTOUR_VEC_H
 
