@@ -1442,6 +1442,36 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
     return n;
 }
 
+/* The total-least-squares line through points a..b of P (a < b): its direction, from
+ * a towards b, into (*dx, *dy); returns the largest distance of those points from it. */
+static double flank_line(const double *P, long a, long b, double *dx, double *dy)
+{
+    double mx = 0, my = 0, sxx = 0, sxy = 0, syy = 0, r = 0;
+    const long c = b - a + 1;
+    for (long q = a; q <= b; q++) {
+        mx += P[2 * q];
+        my += P[2 * q + 1];
+    }
+    mx /= (double)c;
+    my /= (double)c;
+    for (long q = a; q <= b; q++) {
+        double x = P[2 * q] - mx, y = P[2 * q + 1] - my;
+        sxx += x * x;
+        sxy += x * y;
+        syy += y * y;
+    }
+    double th = 0.5 * atan2(2 * sxy, sxx - syy), ux = cos(th), uy = sin(th);
+    if (ux * (P[2 * b] - P[2 * a]) + uy * (P[2 * b + 1] - P[2 * a + 1]) < 0) {
+        ux = -ux;
+        uy = -uy;
+    }
+    for (long q = a; q <= b; q++)
+        r = fmax(r, fabs(ux * (P[2 * q + 1] - my) - uy * (P[2 * q] - mx)));
+    *dx = ux;
+    *dy = uy;
+    return r;
+}
+
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
  * brightness there is no edge for a few pixels, and the contour dips in to the band's
  * edge and comes back out. Such a dip is short (at most 24 px of points; 40 on the
@@ -1452,11 +1482,23 @@ static size_t tyre_feet_arcs(double **pxy, size_t n, size_t *cap, const floor_ba
  * than 0.5 px outside that curve; the flanks turn towards the object or not at all (a
  * concave corner, such as a windscreen's foot, is the outline's own). The dip's
  * points give way to the curve's, about spacing apart. Points marked in keep (may be
- * NULL) are never bridged. *pxy (capacity *cap points) may be reallocated; returns
- * the new count. */
+ * NULL) are never bridged.
+ * A dip on the top that finds no bridge so gets two more tries, for a band lying along
+ * a sloping deck: there the contour drops to the band's edge, runs along it and meets
+ * the outline again 30-60 px on, and the flanks are rough where the edge is faint.
+ * The top is then also where the run before the dip faces up (the drop itself does
+ * not). First, with the same reach, a flank may instead be straight as a line fitted
+ * to its 9 points is, to 1.2 px, the two lines within 11 degrees of each other (the
+ * curve then takes their directions). Then the dip may reach 64 px if the flanks keep
+ * within 11 degrees of each other: a long dip is bridged along one deck, never round a
+ * corner. Both tries want the dip 3 px deep and entered by a drop (its depth changes
+ * by 1.6 px or more over two points: it falls to the band's edge); a shallow dip, a
+ * wall's seam that meets a rounded nose, and a rough but gradual run stay. *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
-    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), E = 5, M = 32;
+    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(64 / spacing + 0.5);
+    const int E = 5, M = 32, FK = 8;
+    const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
@@ -1522,69 +1564,98 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
          * longer and its flanks rougher: there the band runs along a deck or a roof and
          * meets the outline over a long stretch, and no arch or tyre is near */
         double cx = P[2 * (k + F)] - P[2 * (k - F)], cy = P[2 * (k + F) + 1] - P[2 * (k - F) + 1];
-        int top = sg * cx >= 0.3 * hypot(cx, cy) && P[2 * k + 1] < ymid;
-        const int Sg = top ? ST : S;
-        const double flat = top ? 0.9 : 0.6;
-        long g0 = k, g1 = k;
-        for (long q = k + 1; q < (long)n - R && q - g1 <= Sg / 2 && q - g0 <= Sg; q++)
-            if (dent[q] == 1)
-                g1 = q;
+        double ex = P[2 * (k - E)] - P[2 * (k - E - F)], ey = P[2 * (k - E) + 1] - P[2 * (k - E - F) + 1];
+        const int top0 = sg * cx >= 0.3 * hypot(cx, cy) && P[2 * k + 1] < ymid;
+        const int top2 = top0 || (sg * ex >= 0.3 * hypot(ex, ey) && P[2 * k + 1] < ymid);
+        long g0 = k, g1 = k, g1s = k;
         double best = 0;
         long bi = -1, bj = -1;
         double bT[4] = {0, 0, 0, 0};
-        for (long i = g0 - 1; i >= g0 - E && i >= qlast; i--)
-            for (long j = g1 + 1; j - i <= Sg && j < (long)n - F; j++) {
-                double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
-                double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
-                double fx = P[2 * (j + F)] - jx, fy = P[2 * (j + F) + 1] - jy, fl = hypot(fx, fy);
-                double L = hypot(jx - ix, jy - iy);
-                if (bl <= 0 || fl <= 0 || L <= 0)
-                    continue;
-                bx /= bl; by /= bl; fx /= fl; fy /= fl;
-                int straight = 1;
-                for (long q = 1; q < F && straight; q++) {
-                    double db = fabs(bx * (P[2 * (i - q) + 1] - iy) - by * (P[2 * (i - q)] - ix));
-                    double df = fabs(fx * (P[2 * (j + q) + 1] - jy) - fy * (P[2 * (j + q)] - jx));
-                    straight = db < flat && df < flat;
-                }
-                for (long q = i; q <= j && straight; q++)
-                    straight = dent[q] != 2;
-                if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
-                    continue;
-                double hx[33], hy[33], tx[33], ty[33];
-                for (int s = 0; s <= M; s++) {
-                    double u = (double)s / M, u2 = u * u, u3 = u2 * u;
-                    double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-                    double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
-                    hx[s] = h00 * ix + h10 * L * bx + h01 * jx + h11 * L * fx;
-                    hy[s] = h00 * iy + h10 * L * by + h01 * jy + h11 * L * fy;
-                    tx[s] = d00 * ix + d10 * L * bx + d01 * jx + d11 * L * fx;
-                    ty[s] = d00 * iy + d10 * L * by + d01 * jy + d11 * L * fy;
-                }
-                double depth = 0, outside = 0;
-                for (long q = i + 1; q < j; q++) {
-                    double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
-                    int sb = 0;
-                    for (int s = 0; s <= M; s++) {
-                        double d = hypot(qx - hx[s], qy - hy[s]);
-                        if (d < dmin) {
-                            dmin = d;
-                            sb = s;
+        /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top) */
+        for (int stage = 0; stage < (top2 ? 3 : 1) && bi < 0; stage++) {
+            const int top = stage ? 1 : top0;
+            const int Sg = stage == 2 ? SL : top ? ST : S;
+            const double flat = top ? 0.9 : 0.6;
+            g1 = k;
+            for (long q = k + 1; q < (long)n - R && q - g1 <= Sg / 2 && q - g0 <= Sg; q++)
+                if (dent[q] == 1)
+                    g1 = q;
+            if (!stage)
+                g1s = g1;
+            for (long i = g0 - 1; i >= g0 - E && i >= qlast; i--)
+                for (long j = g1 + 1; j - i <= Sg && j < (long)n - F; j++) {
+                    double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
+                    double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
+                    double fx = P[2 * (j + F)] - jx, fy = P[2 * (j + F) + 1] - jy, fl = hypot(fx, fy);
+                    double L = hypot(jx - ix, jy - iy);
+                    if (bl <= 0 || fl <= 0 || L <= 0)
+                        continue;
+                    bx /= bl; by /= bl; fx /= fl; fy /= fl;
+                    int straight = 1;
+                    for (long q = 1; q < F && straight; q++) {
+                        double db = fabs(bx * (P[2 * (i - q) + 1] - iy) - by * (P[2 * (i - q)] - ix));
+                        double df = fabs(fx * (P[2 * (j + q) + 1] - jy) - fy * (P[2 * (j + q)] - jx));
+                        straight = db < flat && df < flat;
+                    }
+                    if (!straight && stage && j + FK < (long)n) {
+                        double ux, uy, vx, vy;
+                        double rb = flank_line(P, i - FK, i, &ux, &uy), rf = flank_line(P, j, j + FK, &vx, &vy);
+                        if (rb < FIT_FLAT && rf < FIT_FLAT && ux * vx + uy * vy >= FIT_DOT) {
+                            straight = 1;
+                            bx = ux; by = uy; fx = vx; fy = vy;
                         }
                     }
-                    double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
-                    if (side > 0)
-                        depth = fmax(depth, dmin);
-                    else
-                        outside = fmax(outside, dmin);
+                    if (stage == 2 && bx * fx + by * fy < FIT_DOT)
+                        continue;
+                    for (long q = i; q <= j && straight; q++)
+                        straight = dent[q] != 2;
+                    if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
+                        continue;
+                    double hx[33], hy[33], tx[33], ty[33];
+                    for (int s = 0; s <= M; s++) {
+                        double u = (double)s / M, u2 = u * u, u3 = u2 * u;
+                        double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+                        double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
+                        hx[s] = h00 * ix + h10 * L * bx + h01 * jx + h11 * L * fx;
+                        hy[s] = h00 * iy + h10 * L * by + h01 * jy + h11 * L * fy;
+                        tx[s] = d00 * ix + d10 * L * bx + d01 * jx + d11 * L * fx;
+                        ty[s] = d00 * iy + d10 * L * by + d01 * jy + d11 * L * fy;
+                    }
+                    double depth = 0, outside = 0, steep = 0, d1 = 0, d2 = 0;
+                    for (long q = i + 1; q < j; q++) {
+                        double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
+                        int sb = 0;
+                        for (int s = 0; s <= M; s++) {
+                            double d = hypot(qx - hx[s], qy - hy[s]);
+                            if (d < dmin) {
+                                dmin = d;
+                                sb = s;
+                            }
+                        }
+                        double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
+                        if (side > 0)
+                            depth = fmax(depth, dmin);
+                        else
+                            outside = fmax(outside, dmin);
+                        double ds = side > 0 ? dmin : -dmin; /* the depth's change over 2 points */
+                        if (q >= i + 3)
+                            steep = fmax(steep, fabs(ds - d2));
+                        d2 = d1;
+                        d1 = ds;
+                    }
+                    if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
+                        continue;
+                    if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
+                        (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
+                        best = depth;
+                        bi = i;
+                        bj = j;
+                        bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
+                    }
                 }
-                if (outside <= 0.5 && depth >= 1.5 && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
-                    best = depth;
-                    bi = i;
-                    bj = j;
-                    bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
-                }
-            }
+        }
+        if (bi < 0) /* on past the group as the first stage saw it */
+            g1 = g1s;
         if (bi < 0) { /* no notch here: on past the group */
             for (; k <= g1 && m + 2 < ocap; k++, m++) {
                 out[2 * m] = P[2 * k];

@@ -241,15 +241,21 @@ static void thin_sliver(void **state)
  * falloff there, a dip 7-10 px deep and 20-40 points long with rough flanks (coupes
  * 310, 435 and 437 and sedan 428, 6.7-8 px before), now bridged from its flanks; and a
  * coupe whose tail notch was left by a jump after 11 points (seed 333 with a contact
- * shadow, 10 px before), now dropped as a shorter one was. */
+ * shadow, 10 px before), now dropped as a shorter one was.
+ * And the wedge a band leaves on a sloping deck: the contour drops to the band's edge,
+ * runs along it and meets the outline 30-60 px on, its flanks rough where the edge is
+ * faint (sedan 310, coupes 514, 528 and 539: 10.3, 7.0, 6.7 and 9.0 px before), now
+ * bridged by the fitted-flank and long-reach tries. */
 static void top_dips(void **state)
 {
     (void)state;
-    static const int cases[5][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1}};
+    static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
+                                   {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}};
+    const int n = (int)(sizeof cases / sizeof cases[0]);
     double worst = 0;
-    for (int k = 0; k < 5; k++)
+    for (int k = 0; k < n; k++)
         worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
-    print_message("dips on the top: 5 frames, worst max %.2f px\n", worst);
+    print_message("dips on the top: %d frames, worst max %.2f px\n", n, worst);
 }
 
 static void clean_frames_meet_the_floor(void **state)
