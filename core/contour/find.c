@@ -1625,13 +1625,14 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     for (long q = i + 1; q < j; q++) {
                         double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
                         int sb = 0;
-                        for (int s = 0; s <= M; s++) {
-                            double d = hypot(qx - hx[s], qy - hy[s]);
+                        for (int s = 0; s <= M; s++) { /* squared distances: the nearest sample */
+                            double dx = qx - hx[s], dy = qy - hy[s], d = dx * dx + dy * dy;
                             if (d < dmin) {
                                 dmin = d;
                                 sb = s;
                             }
                         }
+                        dmin = sqrt(dmin);
                         double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
                         if (side > 0)
                             depth = fmax(depth, dmin);
