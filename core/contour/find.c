@@ -1493,7 +1493,8 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * within 11 degrees of each other: a long dip is bridged along one deck, never round a
  * corner. Both tries want the dip 3 px deep and entered by a drop (its depth changes
  * by 1.6 px or more over two points: it falls to the band's edge); a shallow dip, a
- * wall's seam that meets a rounded nose, and a rough but gradual run stay. *pxy (capacity *cap points) may be reallocated; returns the new count. */
+ * wall's seam that meets a rounded nose, and a rough but gradual run stay.
+ * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(64 / spacing + 0.5);
@@ -1655,9 +1656,8 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     }
                 }
         }
-        if (bi < 0) /* on past the group as the first stage saw it */
+        if (bi < 0) { /* no notch here: on past the group, as the first stage saw it */
             g1 = g1s;
-        if (bi < 0) { /* no notch here: on past the group */
             for (; k <= g1 && m + 2 < ocap; k++, m++) {
                 out[2 * m] = P[2 * k];
                 out[2 * m + 1] = P[2 * k + 1];
