@@ -1028,6 +1028,18 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
     return o;
 }
 
+/* The sense of the closed polygon xy (n points): 1 where its signed area is positive
+ * (clockwise on the screen, y down), -1 otherwise */
+static double orientation(const double *xy, size_t n)
+{
+    double a = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t j = (i + 1) % n;
+        a += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    return a > 0 ? 1 : -1;
+}
+
 /* The nc channels of the frame ch at (x, y), bilinear (clamped to the frame) */
 static void colour_at(const mc_plane *ch, int nc, double x, double y, float *c)
 {
@@ -1090,17 +1102,12 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
     double *off = calloc(2 * n, sizeof *off); /* each point's move */
     if (!off)
         return 0;
-    double area = 0;
-    for (size_t i = 0; i < n; i++) {
-        size_t j = (i + 1) % n;
-        area += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
-    }
     double ytop = 1e30, ybot = -1e30;
     for (size_t i = 0; i < n; i++) {
         ytop = fmin(ytop, xy[2 * i + 1]);
         ybot = fmax(ybot, xy[2 * i + 1]);
     }
-    const double orient = area > 0 ? 1 : -1, step = 0.5, ymid = 0.5 * (ytop + ybot);
+    const double orient = orientation(xy, n), step = 0.5, ymid = 0.5 * (ytop + ybot);
     enum { K0 = -6, K1 = 28, KB = 24, NK = K1 - K0 + 1 }; /* samples at step * k: -3 to 14 px; the backdrop from KB on */
 #pragma omp parallel for schedule(dynamic, 32)
     for (size_t i = 0; i < n; i++) {
@@ -1483,7 +1490,7 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * concave corner, such as a windscreen's foot, is the outline's own). The dip's
  * points give way to the curve's, about spacing apart. Points marked in keep (may be
  * NULL) are never bridged.
- * A dip on the top that finds no bridge so gets two more tries, for a band lying along
+ * A dip on the top that finds no bridge so gets three more tries, for a band lying along
  * a sloping deck: there the contour drops to the band's edge, runs along it and meets
  * the outline again 30-60 px on, and the flanks are rough where the edge is faint.
  * The top is then also where the run before the dip faces up (the drop itself does
@@ -1491,24 +1498,21 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * to its 9 points is, to 1.2 px, the two lines within 11 degrees of each other (the
  * curve then takes their directions). Then the dip may reach 64 px if the flanks keep
  * within 11 degrees of each other: a long dip is bridged along one deck, never round a
- * corner. Both tries want the dip 3 px deep and entered by a drop (its depth changes
- * by 1.6 px or more over two points: it falls to the band's edge); a shallow dip, a
- * wall's seam that meets a rounded nose, and a rough but gradual run stay.
+ * corner. Failing that, the same reach may start up to 16 points before the dip (the
+ * drop to the band's edge can be long and rounded). These tries want the dip 3 px deep
+ * and entered by a drop (its depth changes by 1.6 px or more over two points: it falls
+ * to the band's edge); a shallow dip, a wall's seam that meets a rounded nose, and a
+ * rough but gradual run stay.
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(64 / spacing + 0.5);
-    const int E = 5, M = 32, FK = 8;
+    const int E = 5, EL = 16, M = 32, FK = 8;
     const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
-    double A = 0;
-    for (size_t i = 0; i < n; i++) {
-        size_t j = (i + 1) % n;
-        A += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
-    }
-    const double sg = A > 0 ? 1 : -1;
+    const double sg = orientation(xy, n);
     double ylo = xy[1], yhi = xy[1];
     for (size_t i = 1; i < n; i++) {
         ylo = fmin(ylo, xy[2 * i + 1]);
@@ -1572,10 +1576,11 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         double best = 0;
         long bi = -1, bj = -1;
         double bT[4] = {0, 0, 0, 0};
-        /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top) */
-        for (int stage = 0; stage < (top2 ? 3 : 1) && bi < 0; stage++) {
+        /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top);
+         * 3: the long reach from further back (the top) */
+        for (int stage = 0; stage < (top2 ? 4 : 1) && bi < 0; stage++) {
             const int top = stage ? 1 : top0;
-            const int Sg = stage == 2 ? SL : top ? ST : S;
+            const int Sg = stage >= 2 ? SL : top ? ST : S;
             const double flat = top ? 0.9 : 0.6;
             g1 = k;
             for (long q = k + 1; q < (long)n - R && q - g1 <= Sg / 2 && q - g0 <= Sg; q++)
@@ -1583,7 +1588,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     g1 = q;
             if (!stage)
                 g1s = g1;
-            for (long i = g0 - 1; i >= g0 - E && i >= qlast; i--)
+            for (long i = g0 - 1; i >= g0 - (stage == 3 ? EL : E) && i >= qlast; i--)
                 for (long j = g1 + 1; j - i <= Sg && j < (long)n - F; j++) {
                     double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
                     double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
@@ -1606,7 +1611,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                             bx = ux; by = uy; fx = vx; fy = vy;
                         }
                     }
-                    if (stage == 2 && bx * fx + by * fy < FIT_DOT)
+                    if (stage >= 2 && bx * fx + by * fy < FIT_DOT)
                         continue;
                     for (long q = i; q <= j && straight; q++)
                         straight = dent[q] != 2;
@@ -1706,11 +1711,14 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
  * reached by a jump of more than 3 px from the point before them and left by another
  * back to within 3 px of it, or within as many px as points are dropped (the outline
  * runs on about a pixel a point meanwhile), go (a contour about a pixel apart has no
- * such jumps). Returns the new count. */
+ * such jumps). Up to 19 points go where all of them lie inside the chord from the
+ * point before to the point after: the polish followed a band's edge into the object
+ * (a longer run out of it may be the object's own, a roof rail). Returns the new count. */
 static size_t drop_excursions(double *xy, size_t n)
 {
     if (n < 32)
         return n;
+    const double sg = orientation(xy, n);
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
         xy[2 * m] = xy[2 * i];
@@ -1718,9 +1726,15 @@ static size_t drop_excursions(double *xy, size_t n)
         m++;
         if (i + 2 >= n || hypot(xy[2 * (i + 1)] - xy[2 * i], xy[2 * (i + 1) + 1] - xy[2 * i + 1]) <= 3)
             continue;
-        for (size_t j = i + 2; j <= i + 12 && j < n; j++)
+        for (size_t j = i + 2; j <= i + 20 && j < n; j++)
             if (hypot(xy[2 * j] - xy[2 * (j - 1)], xy[2 * j + 1] - xy[2 * (j - 1) + 1]) > 3 &&
                 hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]) <= fmax(3, (double)(j - i))) {
+                int inside = 1;
+                double bx = xy[2 * j] - xy[2 * i], by = xy[2 * j + 1] - xy[2 * i + 1];
+                for (size_t q = i + 1; q < j && j - i > 12 && inside; q++)
+                    inside = sg * (bx * (xy[2 * q + 1] - xy[2 * i + 1]) - by * (xy[2 * q] - xy[2 * i])) > 0;
+                if (!inside)
+                    break;
                 i = j - 1; /* on from j */
                 break;
             }

@@ -250,12 +250,26 @@ static void top_dips(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
-                                   {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}};
+                                   {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}, {3, 530, 1},
+                                   {0, 528, 1}};
     const int n = (int)(sizeof cases / sizeof cases[0]);
     double worst = 0;
     for (int k = 0; k < n; k++)
         worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
     print_message("dips on the top: %d frames, worst max %.2f px\n", n, worst);
+}
+
+/* where the polish follows a band's edge into a grey body and jumps back out: 12 or more
+ * points inside the chord over the jumps, on a coupe's tail (511) and deck (412), both
+ * with a contact shadow (10.1 and 8.0 px before they were dropped) */
+static void band_excursions(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{3, 511, 1}, {3, 412, 1}};
+    double worst = 0;
+    for (int k = 0; k < 2; k++)
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
+    print_message("band excursions: 2 frames, worst max %.2f px\n", worst);
 }
 
 static void clean_frames_meet_the_floor(void **state)
@@ -464,6 +478,7 @@ int main(void)
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
+        cmocka_unit_test(band_excursions),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
