@@ -1729,7 +1729,7 @@ static size_t drop_excursions(double *xy, size_t n)
         for (size_t j = i + 2; j <= i + 20 && j < n; j++)
             if (hypot(xy[2 * j] - xy[2 * (j - 1)], xy[2 * j + 1] - xy[2 * (j - 1) + 1]) > 3 &&
                 hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]) <= fmax(3, (double)(j - i))) {
-                int inside = 1;
+                int inside = 1; /* past 11 points, only a run into the object goes */
                 double bx = xy[2 * j] - xy[2 * i], by = xy[2 * j + 1] - xy[2 * i + 1];
                 for (size_t q = i + 1; q < j && j - i > 12 && inside; q++)
                     inside = sg * (bx * (xy[2 * q + 1] - xy[2 * i + 1]) - by * (xy[2 * q] - xy[2 * i])) > 0;

@@ -260,7 +260,7 @@ static void top_dips(void **state)
 }
 
 /* where the polish follows a band's edge into a grey body and jumps back out: 12 or more
- * points inside the chord over the jumps, on a coupe's tail (511) and deck (412), both
+ * points inside the chord over the jumps, on the tails of two coupes (511 and 412), both
  * with a contact shadow (10.1 and 8.0 px before they were dropped) */
 static void band_excursions(void **state)
 {
