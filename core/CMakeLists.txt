@@ -1,6 +1,7 @@
 # core: pure C11 + libm (+ LAPACKE for the DFFD's dense solve). One library; one folder per step of the method.
 set(MC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/common/raster.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/common/polygon.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/status.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/mesh.c
   ${CMAKE_CURRENT_SOURCE_DIR}/mesh/text.c

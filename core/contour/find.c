@@ -4,6 +4,7 @@
  * clock_gettime is the only OS call (monotonic clock, no I/O). */
 #define _POSIX_C_SOURCE 200809L
 #include "mc/contour.h"
+#include "../common/polygon.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -1032,12 +1033,7 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
  * (clockwise on the screen, y down), -1 otherwise */
 static double orientation(const double *xy, size_t n)
 {
-    double a = 0;
-    for (size_t i = 0; i < n; i++) {
-        size_t j = (i + 1) % n;
-        a += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
-    }
-    return a > 0 ? 1 : -1;
+    return mc__polygon_area(xy, n) > 0 ? 1 : -1;
 }
 
 /* The nc channels of the frame ch at (x, y), bilinear (clamped to the frame) */

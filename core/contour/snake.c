@@ -3,6 +3,7 @@
  * cyclic pentadiagonal solve; arc-length resampling; subpixel polish on the edge map.
  * Depends on mc/contour.h and libm. */
 #include "mc/contour.h"
+#include "../common/polygon.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -248,16 +249,6 @@ mc_status mc_polygon_resample(const double *xy, size_t n, double spacing, double
     return MC_OK;
 }
 
-static double signed_area(const double *xy, size_t n)
-{
-    double a = 0;
-    for (size_t i = 0; i < n; i++) {
-        size_t j = (i + 1) % n;
-        a += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
-    }
-    return 0.5 * a;
-}
-
 mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_params *prm, double *xy, size_t cap,
                        size_t *count, mc_snake_result *res)
 {
@@ -346,7 +337,7 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
             st = MC_ERR_NUMERIC;
             break;
         }
-        double orient = signed_area(tmp, n) > 0 ? 1 : -1;
+        double orient = mc__polygon_area(tmp, n) > 0 ? 1 : -1;
         for (int k = 0; k < 10 && it < p.max_iterations; k++, it++) {
             double taper = 1.0 - 0.85 * (double)it / p.max_iterations;
             /* without a balloon each point's step reads only its own position: the

@@ -3,6 +3,7 @@
  * Depends on mc/morph.h and libm. */
 #define _POSIX_C_SOURCE 199309L
 #include "morph_internal.h"
+#include "../common/polygon.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -66,14 +67,6 @@ static void similarity_set(mc_similarity *s, double scale, double theta, int mir
     s->scale = scale;
     s->rotation_deg = theta * 180 / M_PI;
     s->mirrored = mirrored;
-}
-
-double mc__polygon_area(const double *xy, size_t n)
-{
-    double a = 0;
-    for (size_t i = 0, j = n - 1; i < n; j = i++)
-        a += xy[2 * j] * xy[2 * i + 1] - xy[2 * i] * xy[2 * j + 1];
-    return 0.5 * a;
 }
 
 double mc__resample_closed(const double *xy, size_t n, size_t K, double *out)

@@ -13,9 +13,6 @@ double mc__resample_closed(const double *xy, size_t n, size_t K, double *out);
  * are then NULL). The caller frees both. */
 int mc__aligned_ccw(const double *xy, size_t n, const mc_similarity *sim, double **uv, size_t **order);
 
-/* Signed area of a closed polygon (positive counter-clockwise). */
-double mc__polygon_area(const double *xy, size_t n);
-
 /* Distance from p to the closed polyline poly (n points); the nearest point's segment
  * index and parameter go to *seg and *t when not NULL. */
 double mc__polyline_distance(const double *poly, size_t n, const double p[2], size_t *seg, double *t);
