@@ -998,12 +998,21 @@ static void signed_distance(const unsigned char *mask, int w, int h, int *dist, 
 
 /* The polished contour onto the chroma edges that clear_pocket_edges found (snap:
  * one row per box column, NAN where none): gaps of up to 8 columns between two that
- * agree (to half the gap plus 1 px) are bridged by a line; a point in such a column
- * that lies from 1 px outside the edge to 12 px inside it (the band's edge under a
- * sliver) is moved onto it. Points that land within 0.3 px of the one before are
- * dropped. Returns the new count. */
+ * agree (to half the gap plus 1 px) are bridged by a line. A point in such a column
+ * that lies from 1 px outside the edge to 12 px inside it is a candidate; a run of
+ * candidates (consecutive points) is moved onto the edge if one of them lies more than
+ * SNAP_DEEP inside it (the polish dropped to the band's edge under a sliver there).
+ * A run that keeps within SNAP_DEEP stays as the polish found it: the polish is on
+ * the outline, and on a slanted outline the chroma's half-crossing lies up to 4 px
+ * out from it (its ramp is slow and lopsided: coupe 536 with a contact shadow). Then
+ * a point out past the edge (by 1 to SNAP_SPIKE px) with moved points within
+ * SNAP_SPIKE_PTS on both sides goes onto it too: the polish's spike between two dips
+ * (sedan 532), not the outline. Points that land within 0.3 px of the one before are
+ * dropped. Returns the new count (n, unchanged, if out of memory). */
 static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
 {
+    enum { SNAP_SPIKE_PTS = 4 };
+    const double SNAP_DEEP = 2.5, SNAP_SPIKE = 8;
     for (int X = 1; X < rw; X++)
         if (snap[X] != snap[X] && snap[X - 1] == snap[X - 1]) {
             int e = X;
@@ -1014,11 +1023,52 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
                     snap[k] = snap[X - 1] + (snap[e] - snap[X - 1]) * (float)(k - X + 1) / (float)(e - X + 1);
             X = e;
         }
+    /* cand: 0 none, 1 a candidate, 2 one more than SNAP_DEEP inside, 3 moved */
+    unsigned char *cand = malloc(n ? n : 1);
+    if (!cand)
+        return n;
+    size_t start = 0; /* a point that is no candidate, where the walk over the runs begins */
+    int found = 0;
     for (size_t i = 0; i < n; i++) {
         int X = (int)lround(xy[2 * i]);
-        if (X >= 0 && X < rw && snap[X] == snap[X] && xy[2 * i + 1] > snap[X] - 1 && xy[2 * i + 1] < snap[X] + 12)
+        double y = xy[2 * i + 1];
+        cand[i] = 0;
+        if (X >= 0 && X < rw && snap[X] == snap[X] && y > snap[X] - 1 && y < snap[X] + 12)
+            cand[i] = y > snap[X] + SNAP_DEEP ? 2 : 1;
+        if (!cand[i] && !found) {
+            start = i;
+            found = 1;
+        }
+    }
+    for (size_t k = 0; k < n;) {
+        if (!cand[(start + k) % n]) {
+            k++;
+            continue;
+        }
+        size_t e = k;
+        int deep = 0;
+        for (; e < n && cand[(start + e) % n]; e++)
+            deep |= cand[(start + e) % n] == 2;
+        for (size_t q = k; q < e && deep; q++) {
+            size_t j = (start + q) % n;
+            xy[2 * j + 1] = snap[(int)lround(xy[2 * j])];
+            cand[j] = 3;
+        }
+        k = e;
+    }
+    for (size_t i = 0; i < n; i++) {
+        int X = (int)lround(xy[2 * i]);
+        if (X < 0 || X >= rw || snap[X] != snap[X] || xy[2 * i + 1] > snap[X] - 1 || xy[2 * i + 1] < snap[X] - SNAP_SPIKE)
+            continue;
+        int before = 0, after = 0;
+        for (size_t q = 1; q <= SNAP_SPIKE_PTS && q < n; q++) {
+            before |= cand[(i + n - q) % n] == 3;
+            after |= cand[(i + q) % n] == 3;
+        }
+        if (before && after)
             xy[2 * i + 1] = snap[X];
     }
+    free(cand);
     size_t o = 0;
     for (size_t i = 0; i < n; i++)
         if (!o || hypot(xy[2 * i] - xy[2 * (o - 1)], xy[2 * i + 1] - xy[2 * (o - 1) + 1]) >= 0.3) {

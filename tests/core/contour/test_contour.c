@@ -272,6 +272,24 @@ static void band_excursions(void **state)
     print_message("band excursions: 2 frames, worst max %.2f px\n", worst);
 }
 
+/* The chroma snap under a sliver, run by run: a run that the polish kept within 2.5 px
+ * of the chroma's half-crossing stays where the polish put it (coupe 536 with a contact
+ * shadow, 3.7 px before: on its slanted tail the half-crossing lies out from the
+ * outline); a spike between two snapped dips goes onto the line (sedan 532, 3.4 px
+ * before). The others are frames where a run that does reach deeper must still be
+ * moved whole (sedans 312 and 319, coupes 319 and 428: a rule that snapped point by
+ * point, or only near the band's edge, left them at 3.0-6.1 px). */
+static void chroma_snap_runs(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{3, 536, 1}, {0, 532, 0}, {0, 312, 0}, {0, 319, 0}, {3, 319, 0}, {3, 428, 0}};
+    const int n = (int)(sizeof cases / sizeof cases[0]);
+    double worst = 0;
+    for (int k = 0; k < n; k++)
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
+    print_message("chroma snap runs: %d frames, worst max %.2f px\n", n, worst);
+}
+
 static void clean_frames_meet_the_floor(void **state)
 {
     (void)state;
@@ -478,7 +496,7 @@ int main(void)
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
-        cmocka_unit_test(band_excursions),
+        cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
