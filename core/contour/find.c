@@ -1525,27 +1525,6 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
     return r;
 }
 
-/* A bridge that bridge_notches may take: from point i to j, the curve's end tangents T
- * (x, y at i, then at j) and how deep the dip lies under it */
-typedef struct bridge_cand {
-    long i, j;
-    double depth, T[4];
-} bridge_cand;
-
-/* The cubic Hermite from (ix, iy) to (jx, jy) with end tangents T at u in [0, 1]: the
- * point and (if tx is not NULL) the tangent there */
-static void hermite_at(double ix, double iy, double jx, double jy, const double T[4], double u, double *x, double *y,
-                       double *tx, double *ty)
-{
-    double u2 = u * u, u3 = u2 * u;
-    *x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * T[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * T[2];
-    *y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * T[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * T[3];
-    if (tx) {
-        *tx = (6 * u2 - 6 * u) * ix + (3 * u2 - 4 * u + 1) * T[0] + (-6 * u2 + 6 * u) * jx + (3 * u2 - 2 * u) * T[2];
-        *ty = (6 * u2 - 6 * u) * iy + (3 * u2 - 4 * u + 1) * T[1] + (-6 * u2 + 6 * u) * jy + (3 * u2 - 2 * u) * T[3];
-    }
-}
-
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
  * brightness there is no edge for a few pixels, and the contour dips in to the band's
  * edge and comes back out. Such a dip is short (at most 24 px of points; 40 on the
@@ -1570,19 +1549,12 @@ static void hermite_at(double ix, double iy, double jx, double jy, const double 
  * and entered by a drop (its depth changes by 1.6 px or more over two points: it falls
  * to the band's edge); a shallow dip, a wall's seam that meets a rounded nose, and a
  * rough but gradual run stay.
- * Of the bridges a try finds, the shortest is taken (of two as long, the deeper) unless
- * it ends on the dip's floor: its end more than 1.5 px under the curve of a longer
- * bridge from the same point and more than 0.5 px inside that one's chord (a grey
- * sedan's tail-top corner with a contact shadow, seed 437: a bridge over the drop alone
- * ended on the band's edge, 4.1 px; a convex corner's points lie outside the chord, and
- * a longer curve that bulges past the corner is not the outline). Then the next
- * shortest; if all do, the shortest.
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(64 / spacing + 0.5);
     const int E = 5, EL = 16, M = 32, FK = 8;
-    const double FIT_FLAT = 1.2, FIT_DOT = 0.98, FLOOR_PX = 1.5, FLOOR_CHORD = 0.5;
+    const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
@@ -1593,12 +1565,10 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         yhi = fmax(yhi, xy[2 * i + 1]);
     }
     const double ymid = 0.5 * (ylo + yhi);
-    enum { CAND_MAX = 2048 };
     unsigned char *dent = malloc(n);
-    bridge_cand *ca = malloc(CAND_MAX * sizeof *ca);
     double *rot = malloc(2 * n * sizeof *rot), *out = malloc(2 * (n + 64) * sizeof *out);
-    if (!dent || !rot || !out || !ca) {
-        free(dent); free(rot); free(out); free(ca);
+    if (!dent || !rot || !out) {
+        free(dent); free(rot); free(out);
         return n;
     }
 #define PX(k) xy[2 * (((k) % (long)n + (long)n) % (long)n)]
@@ -1617,7 +1587,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
             r = (k - R) % (long)n;
     }
     if (r < 0) {
-        free(dent); free(rot); free(out); free(ca);
+        free(dent); free(rot); free(out);
         return n;
     }
     for (long k = 0; k < (long)n; k++) {
@@ -1652,7 +1622,6 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         double best = 0;
         long bi = -1, bj = -1;
         double bT[4] = {0, 0, 0, 0};
-        size_t nca = 0;
         /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top);
          * 3: the long reach from further back (the top) */
         for (int stage = 0; stage < (top2 ? 4 : 1) && bi < 0; stage++) {
@@ -1729,50 +1698,14 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     }
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
-                    if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) && nca < CAND_MAX) {
-                        bridge_cand *c = &ca[nca++];
-                        c->i = i;
-                        c->j = j;
-                        c->depth = depth;
-                        c->T[0] = L * bx; c->T[1] = L * by; c->T[2] = L * fx; c->T[3] = L * fy;
+                    if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
+                        (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
+                        best = depth;
+                        bi = i;
+                        bj = j;
+                        bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
                     }
                 }
-            /* the shortest bridge (the deeper of two as long) that does not end on the dip's
-             * floor: more than FLOOR_PX under the curve of a longer one from the same start
-             * and more than FLOOR_CHORD inside its chord; failing that, the shortest */
-            for (int pass = 0; pass < 2 && bi < 0; pass++)
-                for (size_t a = 0; a < nca; a++) {
-                    const bridge_cand *c = &ca[a];
-                    if (bi >= 0 && !(c->j - c->i < bj - bi || (c->j - c->i == bj - bi && c->depth > best)))
-                        continue;
-                    int floor = 0;
-                    for (size_t b2 = 0; b2 < nca && !pass && !floor; b2++) {
-                        const bridge_cand *d = &ca[b2];
-                        if (d->i != c->i || d->j <= c->j + 1)
-                            continue;
-                        double ix = P[2 * d->i], iy = P[2 * d->i + 1], jx = P[2 * d->j], jy = P[2 * d->j + 1];
-                        double qx = P[2 * c->j], qy = P[2 * c->j + 1], dmin = 1e30, side = 0;
-                        for (int s = 0; s <= M; s++) {
-                            double hx, hy, tx, ty;
-                            hermite_at(ix, iy, jx, jy, d->T, (double)s / M, &hx, &hy, &tx, &ty);
-                            double e = (qx - hx) * (qx - hx) + (qy - hy) * (qy - hy);
-                            if (e < dmin) {
-                                dmin = e;
-                                side = sg * (tx * (qy - hy) - ty * (qx - hx));
-                            }
-                        }
-                        double cx = jx - ix, cy = jy - iy, cl = hypot(cx, cy);
-                        double chin = cl > 0 ? sg * (cx * (qy - iy) - cy * (qx - ix)) / cl : 0; /* inside the chord */
-                        floor = side > 0 && sqrt(dmin) > FLOOR_PX && chin > FLOOR_CHORD;
-                    }
-                    if (floor)
-                        continue;
-                    best = c->depth;
-                    bi = c->i;
-                    bj = c->j;
-                    memcpy(bT, c->T, sizeof bT);
-                }
-            nca = 0;
         }
         if (bi < 0) { /* no notch here: on past the group, as the first stage saw it */
             g1 = g1s;
@@ -1785,21 +1718,25 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         m = mlast + (size_t)(bi - qlast) + 1; /* back to bi, which stays */
         double ix = P[2 * bi], iy = P[2 * bi + 1], jx = P[2 * bj], jy = P[2 * bj + 1], len = 0, px = ix, py = iy;
         for (int s = 1; s <= 4 * M; s++) {
-            double x, y;
-            hermite_at(ix, iy, jx, jy, bT, (double)s / (4 * M), &x, &y, NULL, NULL);
+            double u = (double)s / (4 * M), u2 = u * u, u3 = u2 * u;
+            double x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
+            double y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
             len += hypot(x - px, y - py);
             px = x;
             py = y;
         }
         int ns = (int)(len / spacing + 0.5);
-        for (int s = 1; s < ns && m + 2 < ocap; s++, m++) /* near enough uniform in length */
-            hermite_at(ix, iy, jx, jy, bT, (double)s / ns, &out[2 * m], &out[2 * m + 1], NULL, NULL);
+        for (int s = 1; s < ns && m + 2 < ocap; s++) {
+            double u = (double)s / ns, u2 = u * u, u3 = u2 * u; /* near enough uniform in length */
+            out[2 * m] = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
+            out[2 * m + 1] = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+            m++;
+        }
         k = qlast = bj;
         mlast = m;
         bridged++;
     }
     free(dent);
-    free(ca);
     free(rot);
     if (!bridged || m + 2 >= ocap) { /* none, or out of room: the contour as it was */
         free(out);

@@ -245,16 +245,13 @@ static void thin_sliver(void **state)
  * And the wedge a band leaves on a sloping deck: the contour drops to the band's edge,
  * runs along it and meets the outline 30-60 px on, its flanks rough where the edge is
  * faint (sedan 310, coupes 514, 528 and 539: 10.3, 7.0, 6.7 and 9.0 px before), now
- * bridged by the fitted-flank and long-reach tries.
- * And a dip at a sedan's tail-top corner whose shortest bridge spanned the drop alone
- * and ended on the band's edge (seed 437 with a contact shadow, 4.1 px before): the
- * bridge taken now is the shortest that does not end on the dip's floor. */
+ * bridged by the fitted-flank and long-reach tries. */
 static void top_dips(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
                                    {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}, {3, 530, 1},
-                                   {0, 528, 1}, {0, 437, 1}};
+                                   {0, 528, 1}};
     const int n = (int)(sizeof cases / sizeof cases[0]);
     double worst = 0;
     for (int k = 0; k < n; k++)
