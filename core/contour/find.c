@@ -1117,6 +1117,53 @@ static float luma_across(const mc_plane *ch, int nc, double x, double y, double 
     return acc / (7 * nc);
 }
 
+/* Applies the moves off (a vector per point of the closed contour xy, n points; 0 for
+ * none) to xy: per component the 9-point median (a point without a move counts as 0: a
+ * lone move does not count), and, where longer, the 5-point mean of it (a run's ends
+ * ramp out rather than step). off is overwritten. Returns the points moved (0 if out
+ * of memory, xy then unchanged). */
+static size_t apply_moves(double *xy, size_t n, double *off)
+{
+    double *med = malloc(2 * n * sizeof *med);
+    if (!med)
+        return 0;
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < 2; c++) {
+            double w[9];
+            for (int t = -4; t <= 4; t++)
+                w[t + 4] = off[2 * ((i + n + (size_t)(t + (int)n)) % n) + c];
+            for (int u = 1; u < 9; u++)
+                for (int v = u; v > 0 && w[v - 1] > w[v]; v--) {
+                    double tmp = w[v];
+                    w[v] = w[v - 1];
+                    w[v - 1] = tmp;
+                }
+            med[2 * i + c] = w[4];
+        }
+    size_t cnt = 0;
+    for (size_t i = 0; i < n; i++) {
+        double mx = 0, my = 0;
+        for (int t = -2; t <= 2; t++) {
+            size_t j = (i + n + (size_t)(t + (int)n)) % n;
+            mx += med[2 * j] / 5;
+            my += med[2 * j + 1] / 5;
+        }
+        if (hypot(mx, my) < hypot(med[2 * i], med[2 * i + 1])) {
+            mx = med[2 * i];
+            my = med[2 * i + 1];
+        }
+        off[2 * i] = mx;
+        off[2 * i + 1] = my;
+    }
+    for (size_t i = 0; i < n; i++) {
+        xy[2 * i] += off[2 * i];
+        xy[2 * i + 1] += off[2 * i + 1];
+        cnt += off[2 * i] != 0 || off[2 * i + 1] != 0;
+    }
+    free(med);
+    return cnt;
+}
+
 /* A grey body's top under a band as bright as the backdrop can leave a sliver of a few
  * pixels, the body a few levels off the backdrop, between the true outline and the
  * band's falloff: too thin or too faint for fill_pockets, and with no ridge of its own
@@ -1239,44 +1286,120 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
             off[2 * i + 1] = e * ny;
         }
     }
-    /* per component the 9-point median, and the 5-point mean of it where longer */
-    double *med = malloc(2 * n * sizeof *med);
-    size_t cnt = 0;
-    if (med) {
-        for (size_t i = 0; i < n; i++)
-            for (int c = 0; c < 2; c++) {
-                double w[9];
-                for (int t = -4; t <= 4; t++)
-                    w[t + 4] = off[2 * ((i + n + (size_t)(t + (int)n)) % n) + c];
-                for (int u = 1; u < 9; u++)
-                    for (int v = u; v > 0 && w[v - 1] > w[v]; v--) {
-                        double tmp = w[v];
-                        w[v] = w[v - 1];
-                        w[v - 1] = tmp;
-                    }
-                med[2 * i + c] = w[4];
-            }
-        for (size_t i = 0; i < n; i++) {
-            double mx = 0, my = 0;
-            for (int t = -2; t <= 2; t++) {
-                size_t j = (i + n + (size_t)(t + (int)n)) % n;
-                mx += med[2 * j] / 5;
-                my += med[2 * j + 1] / 5;
-            }
-            if (hypot(mx, my) < hypot(med[2 * i], med[2 * i + 1])) {
-                mx = med[2 * i];
-                my = med[2 * i + 1];
-            }
-            off[2 * i] = mx;
-            off[2 * i + 1] = my;
+    size_t cnt = apply_moves(xy, n, off);
+    free(off);
+    return cnt;
+}
+
+/* The chroma (each channel less the channels' mean) and the luminance (that mean) at
+ * (x, y) + s (nx, ny) of the frame ch, averaged over 7 px along (tx, ty) */
+static void chroma_across(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double tx, double ty,
+                          double s, float *cr, float *lu)
+{
+    float acc[4] = {0, 0, 0, 0}, c[4], m = 0;
+    for (int t = -3; t <= 3; t++) {
+        colour_at(ch, nc, x + s * nx + t * tx, y + s * ny + t * ty, c);
+        for (int q = 0; q < nc; q++)
+            acc[q] += c[q] / 7;
+    }
+    for (int q = 0; q < nc; q++)
+        m += acc[q] / (float)nc;
+    for (int q = 0; q < nc; q++)
+        cr[q] = acc[q] - m;
+    *lu = m;
+}
+
+/* A grey body's top where a highlight band meets the outline at the backdrop's own
+ * brightness has no luminance edge for a stretch: the contour, last of all, may still
+ * lie on the band's lower edge, 2 to 8 px inside, under a band that only its chroma
+ * tells from the backdrop (the body is a little warmer or cooler than the backdrop's
+ * grey). On the frame ch (ox, oy: xy's origin in it), each point on the upper half of
+ * the outline whose outward normal points up (as in reach_outer_step) gets a chroma and
+ * luminance profile along that normal, -4 to 12 px in half-pixel steps, each sample
+ * averaged over 7 px along the contour; the backdrop's are the means from 9 px out, the
+ * object's the chroma 2 to 4 px in. Where the two chromas differ by CHROMA_MIN or more
+ * (JPEG keeps chroma at half resolution and quantises it coarsely: a fainter difference
+ * bleeds 3-4 px out past an edge, sedan 426's deck), the profile is projected on their
+ * difference (1 the object, 0 the backdrop), and its outermost half crossing from the
+ * backdrop's side in (two samples past it) is the edge. It moves the point if it lies
+ * 1.25 to 8 px out, the backdrop's samples are steady (the projection's rms there under
+ * 0.2), and every sample from the point to the crossing is of the object's chroma (0.35
+ * or more) and of the backdrop's brightness (to 8/255: a band, not the body's own
+ * shading). The moves go through apply_moves. Returns the points moved. */
+static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
+{
+    const float CHROMA_MIN = 6.0f / 255, LUMA_TOL = 8.0f / 255;
+    if (n < 8 || nc < 3)
+        return 0;
+    double *off = calloc(2 * n, sizeof *off);
+    if (!off)
+        return 0;
+    double ytop = 1e30, ybot = -1e30;
+    for (size_t i = 0; i < n; i++) {
+        ytop = fmin(ytop, xy[2 * i + 1]);
+        ybot = fmax(ybot, xy[2 * i + 1]);
+    }
+    const double orient = orientation(xy, n), step = 0.5, ymid = 0.5 * (ytop + ybot);
+    enum { K0 = -8, K1 = 24, KB = 18, KO = 4, NK = K1 - K0 + 1 }; /* samples at step * k; KO: the object's last */
+#pragma omp parallel for schedule(dynamic, 32)
+    for (size_t i = 0; i < n; i++) {
+        size_t a = (i + n - 3) % n, b = (i + 3) % n;
+        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
+        if (tl <= 0)
+            continue;
+        tx /= tl;
+        ty /= tl;
+        double nx = orient * ty, ny = -orient * tx;
+        if (ny > -0.5 || xy[2 * i + 1] > ymid)
+            continue;
+        const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
+        float cr[NK][4], lu[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, dd = 0;
+        for (int k = 0; k < NK; k++)
+            chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
+        for (int k = KB - K0; k < NK; k++) {
+            for (int q = 0; q < nc; q++)
+                cb[q] += cr[k][q] / (K1 - KB + 1);
+            lb += lu[k] / (K1 - KB + 1);
         }
-        for (size_t i = 0; i < n; i++) {
-            xy[2 * i] += off[2 * i];
-            xy[2 * i + 1] += off[2 * i + 1];
-            cnt += off[2 * i] != 0 || off[2 * i + 1] != 0;
+        for (int k = 0; k <= KO; k++)
+            for (int q = 0; q < nc; q++)
+                co[q] += cr[k][q] / (KO + 1);
+        for (int q = 0; q < nc; q++) {
+            d[q] = co[q] - cb[q];
+            dd += d[q] * d[q];
+        }
+        dd = sqrtf(dd);
+        if (dd < CHROMA_MIN)
+            continue;
+        float pr[NK], noise = 0;
+        for (int k = 0; k < NK; k++) {
+            float v = 0;
+            for (int q = 0; q < nc; q++)
+                v += (cr[k][q] - cb[q]) * d[q];
+            pr[k] = v / (dd * dd);
+        }
+        for (int k = KB - K0; k < NK; k++)
+            noise += pr[k] * pr[k];
+        if (sqrtf(noise / (K1 - KB + 1)) > 0.2f)
+            continue;
+        int q = -1;
+        for (int k = KB - K0 - 1; k >= 1 && q < 0; k--)
+            if (pr[k] >= 0.5f && pr[k - 1] >= 0.5f)
+                q = k;
+        if (q < 0)
+            continue;
+        double e = step * (q + K0 + (pr[q] - 0.5f) / (pr[q] - pr[q + 1] + 1e-12f));
+        if (e < 1.25 || e > 8)
+            continue;
+        int ok = 1;
+        for (int k = -K0; k <= q && ok; k++)
+            ok = pr[k] >= 0.35f && fabsf(lu[k] - lb) < LUMA_TOL;
+        if (ok) {
+            off[2 * i] = e * nx;
+            off[2 * i + 1] = e * ny;
         }
     }
-    free(med);
+    size_t cnt = apply_moves(xy, n, off);
     free(off);
     return cnt;
 }
@@ -2362,6 +2485,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep);
             free(keep);
         }
+        if (!out->from_alpha && !p.keep_shadow && mask_close)
+            out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0);
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;
             res[2 * i + 1] += ry0;

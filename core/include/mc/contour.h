@@ -191,6 +191,8 @@ typedef struct mc_contour_result {
                                  a street) that a segmentation should find the object in */
     size_t departed; /* points moved out to where the frame departs from the backdrop (a thin
                         sliver on a top that the edge map shows no ridge for) */
+    size_t chroma_moved; /* points moved out onto a band's chroma edge (a grey top where a
+                            highlight band meets the outline at the backdrop's brightness) */
     size_t slit_px;  /* working pixels of thin slits along a band filled into the mask */
     double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
     int debug_w, debug_h;  /* with keep_debug: working-resolution planes, owned */

@@ -117,9 +117,10 @@ static void specular_band(void **state)
  * the strip's end met the tyre were 4-7 px off). The whole floor holds on 36 frames
  * (seeds 400-411 and 420-443), and on a grey coupe's notch at its band's end. */
 /* one frame with shadow and band (and a contact shadow if asked), scored and printed,
- * the floor asserted; returns the max, and *slit and *departed (may be NULL) get the
- * contour's counts */
-static double scored_case(int style, int colour, unsigned seed, int contact, size_t *slit, size_t *departed)
+ * the floor asserted; returns the max, and *slit, *departed and *chroma (may be NULL) get
+ * the contour's counts */
+static double scored_case(int style, int colour, unsigned seed, int contact, size_t *slit, size_t *departed,
+                          size_t *chroma)
 {
     studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, contact};
     studio_frame f;
@@ -129,9 +130,10 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
     mc_contour_result r;
     assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
     studio_score sc = studio_compare(&f, r.xy, r.count);
-    print_message("%-9s %-4s seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out\n",
+    print_message("%-9s %-4s seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out, %zu onto a "
+                  "band's chroma\n",
                   style_name[style], colour_name[colour], seed, contact ? " with a contact shadow" : "", sc.mean, sc.p95,
-                  sc.max, r.slit_px, r.departed);
+                  sc.max, r.slit_px, r.departed, r.chroma_moved);
     assert_int_equal(crossings(r.xy, r.count), 0);
     assert_true(sc.mean < 0.5);
     assert_true(sc.p95 < 1.0);
@@ -140,6 +142,8 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
         *slit = r.slit_px;
     if (departed)
         *departed = r.departed;
+    if (chroma)
+        *chroma = r.chroma_moved;
     mc_contour_result_free(&r);
     studio_free(&f);
     return sc.max;
@@ -147,7 +151,7 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
 
 static double contact_frame(int style, int colour, unsigned seed)
 {
-    return scored_case(style, colour, seed, 1, NULL, NULL);
+    return scored_case(style, colour, seed, 1, NULL, NULL, NULL);
 }
 
 static void contact_shadow(void **state)
@@ -217,7 +221,7 @@ static void band_slit(void **state)
     for (unsigned seed = 338; seed <= 339; seed++)
         for (int contact = 0; contact < 2; contact++) {
             size_t slit;
-            scored_case(2, 1, seed, contact, &slit, NULL);
+            scored_case(2, 1, seed, contact, &slit, NULL, NULL);
             assert_true(slit > 0);
         }
 }
@@ -231,7 +235,7 @@ static void thin_sliver(void **state)
     (void)state;
     for (int style = 0; style < 4; style += 3) {
         size_t departed;
-        scored_case(style, 1, 306, 1, NULL, &departed);
+        scored_case(style, 1, 306, 1, NULL, &departed, NULL);
         assert_true(departed > 0);
     }
 }
@@ -255,7 +259,7 @@ static void top_dips(void **state)
     const int n = (int)(sizeof cases / sizeof cases[0]);
     double worst = 0;
     for (int k = 0; k < n; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
     print_message("dips on the top: %d frames, worst max %.2f px\n", n, worst);
 }
 
@@ -268,7 +272,7 @@ static void band_excursions(void **state)
     static const int cases[][3] = {{3, 511, 1}, {3, 412, 1}};
     double worst = 0;
     for (int k = 0; k < 2; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
     print_message("band excursions: 2 frames, worst max %.2f px\n", worst);
 }
 
@@ -286,8 +290,26 @@ static void chroma_snap_runs(void **state)
     const int n = (int)(sizeof cases / sizeof cases[0]);
     double worst = 0;
     for (int k = 0; k < n; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL));
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
     print_message("chroma snap runs: %d frames, worst max %.2f px\n", n, worst);
+}
+
+/* Grey coupes whose contour lay on the band's lower edge, 4 px inside, where the band
+ * meets the sloping tail at the backdrop's brightness: the band's chroma takes them out
+ * to the outline (coupe 516 4.04 -> 2.33 px, 518 with a contact shadow 4.17 -> 1.98,
+ * 527 with a contact shadow 3.26 -> 2.17). */
+static void chroma_band_reach(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 527, 1}};
+    const int n = (int)(sizeof cases / sizeof cases[0]);
+    double worst = 0;
+    for (int k = 0; k < n; k++) {
+        size_t moved = 0;
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, &moved));
+        assert_true(moved > 0);
+    }
+    print_message("chroma band reach: %d frames, worst max %.2f px\n", n, worst);
 }
 
 static void clean_frames_meet_the_floor(void **state)
@@ -497,6 +519,7 @@ int main(void)
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
+        cmocka_unit_test(chroma_band_reach),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
