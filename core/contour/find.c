@@ -1404,6 +1404,98 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
     return cnt;
 }
 
+/* Drops spikes: a short run of points (2 to 14) that the polish or a chroma snap took
+ * out over the backdrop and back (a JPEG block's chroma bleeding past a grey top: sedan
+ * 426's nose, 505's tail). A run is one where, off the chord from the point before it to
+ * the point after, its apex lies 1.5 px or more out, and 0.3 times the chord's length,
+ * and none of it more than 0.5 px in; and where 1 px in from its apex the frame ch (ox,
+ * oy: xy's origin in it) is the backdrop 4 to 6 px beyond the apex: its brightness to
+ * 4/255, its chroma to 6/255 (each averaged over 7 px along the chord), and none of
+ * those 7 px 10/255 or more off its brightness. A real protrusion (an antenna's foot, a
+ * mirror, the Bronco's windscreen pillar, 3 px wide) differs from the backdrop there.
+ * The longest such run from a point goes; the chord takes its place, points about
+ * spacing apart. Only over the upper half of the outline: below, beyond a tyre's foot
+ * lies its shadow, no backdrop. Returns the new count. */
+static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing)
+{
+    const size_t SPIKE_MAX = 14;
+    const double SPIKE_H = 1.5, SPIKE_RATIO = 0.3;
+    const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
+    if (n < 32)
+        return n;
+    double ytop = 1e30, ybot = -1e30;
+    for (size_t i = 0; i < n; i++) {
+        ytop = fmin(ytop, xy[2 * i + 1]);
+        ybot = fmax(ybot, xy[2 * i + 1]);
+    }
+    const double orient = orientation(xy, n), ymid = 0.5 * (ytop + ybot);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        xy[2 * m] = xy[2 * i];
+        xy[2 * m + 1] = xy[2 * i + 1];
+        m++;
+        for (size_t L = SPIKE_MAX; L >= 2 && xy[2 * i + 1] < ymid; L--) {
+            size_t j = i + L + 1;
+            if (j >= n)
+                continue;
+            double ux = xy[2 * j] - xy[2 * i], uy = xy[2 * j + 1] - xy[2 * i + 1], c = hypot(ux, uy);
+            if (c < 0.5)
+                continue;
+            ux /= c;
+            uy /= c;
+            double nx = orient * uy, ny = -orient * ux, hmax = 0, hmin = 0;
+            size_t ap = i;
+            for (size_t q = i + 1; q < j; q++) {
+                double h = (xy[2 * q] - xy[2 * i]) * nx + (xy[2 * q + 1] - xy[2 * i + 1]) * ny;
+                if (h > hmax) {
+                    hmax = h;
+                    ap = q;
+                }
+                hmin = fmin(hmin, h);
+            }
+            if (hmax < SPIKE_H || hmax < SPIKE_RATIO * c || hmin < -0.5)
+                continue;
+            float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4], lone[7], li = 0, lb = 0, d2 = 0;
+            const double ax = xy[2 * ap] + ox, ay = xy[2 * ap + 1] + oy;
+            for (int t = -3; t <= 3; t++) {
+                colour_at(ch, nc, ax - nx + t * ux, ay - ny + t * uy, cc);
+                lone[t + 3] = 0;
+                for (int k = 0; k < nc; k++) {
+                    cin[k] += cc[k] / 7;
+                    lone[t + 3] += cc[k] / (float)nc;
+                }
+                for (int s = 4; s <= 6; s++) {
+                    colour_at(ch, nc, ax + s * nx + t * ux, ay + s * ny + t * uy, cc);
+                    for (int k = 0; k < nc; k++)
+                        cout[k] += cc[k] / 21;
+                }
+            }
+            for (int k = 0; k < nc; k++) {
+                li += cin[k] / (float)nc;
+                lb += cout[k] / (float)nc;
+            }
+            for (int k = 0; k < nc; k++) {
+                float dk = (cin[k] - li) - (cout[k] - lb);
+                d2 += dk * dk;
+            }
+            int thin = 0; /* a thin post under the apex, one sample or two */
+            for (int t = 0; t < 7; t++)
+                thin |= fabsf(lone[t] - lb) >= LONE_TOL;
+            if (fabsf(li - lb) >= LUMA_TOL || sqrtf(d2) >= CHROMA_TOL || thin)
+                continue;
+            int segs = (int)(c / spacing);
+            for (int q = 1; q < segs && m < j; q++) {
+                xy[2 * m] = xy[2 * i] + ux * c * q / segs;
+                xy[2 * m + 1] = xy[2 * i + 1] + uy * c * q / segs;
+                m++;
+            }
+            i = j - 1; /* on from j */
+            break;
+        }
+    }
+    return m;
+}
+
 /* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
  * points on (a knot the snake or the polish tied, a pixel or two across), the points
  * between go and the crossing takes their place. Returns the new count. */
@@ -1656,7 +1748,12 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * Hermite from the straight run before it to the one after, tangent to both: straight
  * to 0.6 px, 0.9 on the top), and lies nowhere more
  * than 0.5 px outside that curve; the flanks turn towards the object or not at all (a
- * concave corner, such as a windscreen's foot, is the outline's own). The dip's
+ * concave corner, such as a windscreen's foot, is the outline's own). Nor is a rounded
+ * convex corner a notch: a curve that bulges out past the chord between the dip's ends
+ * by more than 1.5 px and 1.75 times as far as the dip lies inside it (coupe 314's
+ * tail: the polish was on the outline, the curve 4 px out over the backdrop) bridges
+ * only a dip entered by a drop (its depth changes by 2.5 px or more over two points:
+ * coupe 408's notch at its tail). The dip's
  * points give way to the curve's, about spacing apart. Points marked in keep (may be
  * NULL) are never bridged.
  * A dip on the top that finds no bridge so gets three more tries, for a band lying along
@@ -1821,6 +1918,16 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     }
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
+                    if (depth >= 1.5 && steep < 2.5) {
+                        /* a corner rounder than the flanks' curve is no notch */
+                        double ux = (jx - ix) / L, uy = (jy - iy) / L, in = -1e30, bulge = 0;
+                        for (long q = i + 1; q < j; q++)
+                            in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
+                        for (int s = 0; s <= M; s++)
+                            bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
+                        if (bulge > fmax(1.5, 1.75 * in))
+                            continue;
+                    }
                     if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
                         (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
                         best = depth;
@@ -2485,8 +2592,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep);
             free(keep);
         }
-        if (!out->from_alpha && !p.keep_shadow && mask_close)
+        if (!out->from_alpha && !p.keep_shadow && mask_close) {
             out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0);
+            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px);
+        }
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;
             res[2 * i + 1] += ry0;

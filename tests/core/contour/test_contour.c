@@ -312,6 +312,24 @@ static void chroma_band_reach(void **state)
     print_message("chroma band reach: %d frames, worst max %.2f px\n", n, worst);
 }
 
+/* Grey frames whose contour went out over the backdrop: a spike or a mesa of a few
+ * points that a JPEG block's chroma drew out past the top (sedan 426 3.67 -> 2.76 px,
+ * 426 with a contact shadow 3.90 -> 2.34, 505 with one 3.35 -> 1.49), and a coupe's
+ * tail corner that a bridge rounded 4 px out (314 3.94 -> 1.47, with a contact shadow
+ * 3.78 -> 1.71); with the frames whose notches at a corner must still be bridged
+ * (coupe 408 with a contact shadow, sedan 330, coupe 412). */
+static void spikes_and_corners(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 426, 0}, {0, 426, 1}, {0, 505, 1}, {3, 314, 0},
+                                   {3, 314, 1}, {3, 408, 1}, {0, 330, 0}, {3, 412, 0}};
+    const int n = (int)(sizeof cases / sizeof cases[0]);
+    double worst = 0;
+    for (int k = 0; k < n; k++)
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
+    print_message("spikes and corners: %d frames, worst max %.2f px\n", n, worst);
+}
+
 static void clean_frames_meet_the_floor(void **state)
 {
     (void)state;
@@ -519,7 +537,7 @@ int main(void)
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
-        cmocka_unit_test(chroma_band_reach),
+        cmocka_unit_test(chroma_band_reach),     cmocka_unit_test(spikes_and_corners),
         cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
