@@ -1317,9 +1317,12 @@ static void chroma_across(const mc_plane *ch, int nc, double x, double y, double
  * the outline whose outward normal points up (as in reach_outer_step) gets a chroma and
  * luminance profile along that normal, -4 to 12 px in half-pixel steps, each sample
  * averaged over 7 px along the contour; the backdrop's are the means from 9 px out, the
- * object's the chroma 2 to 4 px in. Where the two chromas differ by CHROMA_MIN or more
+ * object's the chroma 2 to 4 px in. Where the two chromas differ by 6/255 or more
  * (JPEG keeps chroma at half resolution and quantises it coarsely: a fainter difference
- * bleeds 3-4 px out past an edge, sedan 426's deck), the profile is projected on their
+ * bleeds 3-4 px out past an edge, sedan 426's deck), or by 2.5/255 where the stretch
+ * from the point to the crossing is a band 2/255 brighter than the backdrop on average
+ * (coupe 530's deck; a bleed lies at the backdrop's own brightness), the profile is
+ * projected on their
  * difference (1 the object, 0 the backdrop), and its outermost half crossing from the
  * backdrop's side in (two samples past it) is the edge. It moves the point if it lies
  * 1.25 to 8 px out, the backdrop's samples are steady (the projection's rms there under
@@ -1328,7 +1331,7 @@ static void chroma_across(const mc_plane *ch, int nc, double x, double y, double
  * shading). The moves go through apply_moves. Returns the points moved. */
 static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
 {
-    const float CHROMA_MIN = 6.0f / 255, LUMA_TOL = 8.0f / 255;
+    const float CHROMA_MIN = 6.0f / 255, CHROMA_FAINT = 2.5f / 255, LUMA_TOL = 8.0f / 255, BRIGHTER = 2.0f / 255;
     if (n < 8 || nc < 3)
         return 0;
     double *off = calloc(2 * n, sizeof *off);
@@ -1369,7 +1372,7 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
             dd += d[q] * d[q];
         }
         dd = sqrtf(dd);
-        if (dd < CHROMA_MIN)
+        if (dd < CHROMA_FAINT)
             continue;
         float pr[NK], noise = 0;
         for (int k = 0; k < NK; k++) {
@@ -1394,6 +1397,12 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
         int ok = 1;
         for (int k = -K0; k <= q && ok; k++)
             ok = pr[k] >= 0.35f && fabsf(lu[k] - lb) < LUMA_TOL;
+        if (ok && dd < CHROMA_MIN) { /* a faint chroma: only under a band brighter than the backdrop */
+            float lm = 0;
+            for (int k = -K0; k <= q; k++)
+                lm += (lu[k] - lb) / (float)(q + K0 + 1);
+            ok = lm >= BRIGHTER;
+        }
         if (ok) {
             off[2 * i] = e * nx;
             off[2 * i + 1] = e * ny;

@@ -297,11 +297,12 @@ static void chroma_snap_runs(void **state)
 /* Grey coupes whose contour lay on the band's lower edge, 4 px inside, where the band
  * meets the sloping tail at the backdrop's brightness: the band's chroma takes them out
  * to the outline (coupe 516 4.04 -> 2.33 px, 518 with a contact shadow 4.17 -> 1.98,
- * 527 with a contact shadow 3.26 -> 2.17). */
+ * 527 with a contact shadow 3.26 -> 2.17), and one whose band is only faintly off the
+ * backdrop's chroma but brighter than it (coupe 530 4.30 -> 2.59). */
 static void chroma_band_reach(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 527, 1}};
+    static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 527, 1}, {3, 530, 0}};
     const int n = (int)(sizeof cases / sizeof cases[0]);
     double worst = 0;
     for (int k = 0; k < n; k++) {
