@@ -1086,6 +1086,35 @@ static double orientation(const double *xy, size_t n)
     return mc__polygon_area(xy, n) > 0 ? 1 : -1;
 }
 
+/* The middle of the closed polygon xy's height (n points) */
+static double y_middle(const double *xy, size_t n)
+{
+    double ytop = 1e30, ybot = -1e30;
+    for (size_t i = 0; i < n; i++) {
+        ytop = fmin(ytop, xy[2 * i + 1]);
+        ybot = fmax(ybot, xy[2 * i + 1]);
+    }
+    return 0.5 * (ytop + ybot);
+}
+
+/* The unit tangent (tx, ty) at point i of the closed polygon xy (n points, sense
+ * orient), over 6 points (a kink of one does not turn it), and the outward normal (nx,
+ * ny): 1 if the point lies above ymid and its normal points up (a shadow lies beside or
+ * under a body, never over it), else 0 */
+static int top_normal(const double *xy, size_t n, size_t i, double orient, double ymid, double *tx, double *ty,
+                      double *nx, double *ny)
+{
+    size_t a = (i + n - 3) % n, b = (i + 3) % n;
+    double x = xy[2 * b] - xy[2 * a], y = xy[2 * b + 1] - xy[2 * a + 1], l = hypot(x, y);
+    if (l <= 0)
+        return 0;
+    *tx = x / l;
+    *ty = y / l;
+    *nx = orient * *ty;
+    *ny = -orient * *tx;
+    return *ny <= -0.5 && xy[2 * i + 1] <= ymid;
+}
+
 /* The nc channels of the frame ch at (x, y), bilinear (clamped to the frame) */
 static void colour_at(const mc_plane *ch, int nc, double x, double y, float *c)
 {
@@ -1195,23 +1224,12 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
     double *off = calloc(2 * n, sizeof *off); /* each point's move */
     if (!off)
         return 0;
-    double ytop = 1e30, ybot = -1e30;
-    for (size_t i = 0; i < n; i++) {
-        ytop = fmin(ytop, xy[2 * i + 1]);
-        ybot = fmax(ybot, xy[2 * i + 1]);
-    }
-    const double orient = orientation(xy, n), step = 0.5, ymid = 0.5 * (ytop + ybot);
+    const double orient = orientation(xy, n), step = 0.5, ymid = y_middle(xy, n);
     enum { K0 = -6, K1 = 28, KB = 24, NK = K1 - K0 + 1 }; /* samples at step * k: -3 to 14 px; the backdrop from KB on */
 #pragma omp parallel for schedule(dynamic, 32)
     for (size_t i = 0; i < n; i++) {
-        size_t a = (i + n - 3) % n, b = (i + 3) % n; /* over 6 points: a kink of one does not turn it */
-        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
-        if (tl <= 0)
-            continue;
-        tx /= tl;
-        ty /= tl;
-        double nx = orient * ty, ny = -orient * tx;
-        if (ny > -0.5 || xy[2 * i + 1] > ymid)
+        double tx, ty, nx, ny;
+        if (!top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
             continue;
         /* the luminance (the channels' mean: JPEG keeps it at full resolution, its
          * chroma at half, bled a pixel or two past an edge); the ramp test's samples
@@ -1337,23 +1355,12 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
     double *off = calloc(2 * n, sizeof *off);
     if (!off)
         return 0;
-    double ytop = 1e30, ybot = -1e30;
-    for (size_t i = 0; i < n; i++) {
-        ytop = fmin(ytop, xy[2 * i + 1]);
-        ybot = fmax(ybot, xy[2 * i + 1]);
-    }
-    const double orient = orientation(xy, n), step = 0.5, ymid = 0.5 * (ytop + ybot);
+    const double orient = orientation(xy, n), step = 0.5, ymid = y_middle(xy, n);
     enum { K0 = -8, K1 = 24, KB = 18, KO = 4, NK = K1 - K0 + 1 }; /* samples at step * k; KO: the object's last */
 #pragma omp parallel for schedule(dynamic, 32)
     for (size_t i = 0; i < n; i++) {
-        size_t a = (i + n - 3) % n, b = (i + 3) % n;
-        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
-        if (tl <= 0)
-            continue;
-        tx /= tl;
-        ty /= tl;
-        double nx = orient * ty, ny = -orient * tx;
-        if (ny > -0.5 || xy[2 * i + 1] > ymid)
+        double tx, ty, nx, ny;
+        if (!top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
             continue;
         const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
         float cr[NK][4], lu[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, dd = 0;
@@ -1432,12 +1439,7 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
     const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
     if (n < 32)
         return n;
-    double ytop = 1e30, ybot = -1e30;
-    for (size_t i = 0; i < n; i++) {
-        ytop = fmin(ytop, xy[2 * i + 1]);
-        ybot = fmax(ybot, xy[2 * i + 1]);
-    }
-    const double orient = orientation(xy, n), ymid = 0.5 * (ytop + ybot);
+    const double orient = orientation(xy, n), ymid = y_middle(xy, n);
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
         xy[2 * m] = xy[2 * i];
@@ -1787,13 +1789,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
-    const double sg = orientation(xy, n);
-    double ylo = xy[1], yhi = xy[1];
-    for (size_t i = 1; i < n; i++) {
-        ylo = fmin(ylo, xy[2 * i + 1]);
-        yhi = fmax(yhi, xy[2 * i + 1]);
-    }
-    const double ymid = 0.5 * (ylo + yhi);
+    const double sg = orientation(xy, n), ymid = y_middle(xy, n);
     unsigned char *dent = malloc(n);
     double *rot = malloc(2 * n * sizeof *rot), *out = malloc(2 * (n + 64) * sizeof *out);
     if (!dent || !rot || !out) {
