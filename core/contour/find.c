@@ -1495,9 +1495,10 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
             if (fabsf(li - lb) >= LUMA_TOL || sqrtf(d2) >= CHROMA_TOL || thin)
                 continue;
             int segs = (int)(c / spacing);
+            const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1]; /* i's copy: the chord may write over i */
             for (int q = 1; q < segs && m < j; q++) {
-                xy[2 * m] = xy[2 * i] + ux * c * q / segs;
-                xy[2 * m + 1] = xy[2 * i + 1] + uy * c * q / segs;
+                xy[2 * m] = x0 + ux * c * q / segs;
+                xy[2 * m + 1] = y0 + uy * c * q / segs;
                 m++;
             }
             i = j - 1; /* on from j */
