@@ -240,6 +240,21 @@ static void thin_sliver(void **state)
     }
 }
 
+/* the grey frames cases[k] = {style, seed, contact} through scored_case (floor asserted
+ * on each); with chroma, each must also have had points moved onto a band's chroma.
+ * Prints the worst max under name. */
+static void grey_cases(const char *name, const int (*cases)[3], int n, int chroma)
+{
+    double worst = 0;
+    for (int k = 0; k < n; k++) {
+        size_t moved = 0;
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, &moved));
+        if (chroma)
+            assert_true(moved > 0);
+    }
+    print_message("%s: %d frames, worst max %.2f px\n", name, n, worst);
+}
+
 /* Grey bodies whose band meets the outline over a long stretch of the deck or the
  * tail's top corner, at the backdrop's brightness: the polish followed the band's
  * falloff there, a dip 7-10 px deep and 20-40 points long with rough flanks (coupes
@@ -256,11 +271,7 @@ static void top_dips(void **state)
     static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
                                    {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}, {3, 530, 1},
                                    {0, 528, 1}};
-    const int n = (int)(sizeof cases / sizeof cases[0]);
-    double worst = 0;
-    for (int k = 0; k < n; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
-    print_message("dips on the top: %d frames, worst max %.2f px\n", n, worst);
+    grey_cases("dips on the top", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
 /* where the polish follows a band's edge into a grey body and jumps back out: 12 or more
@@ -270,10 +281,7 @@ static void band_excursions(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 511, 1}, {3, 412, 1}};
-    double worst = 0;
-    for (int k = 0; k < 2; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
-    print_message("band excursions: 2 frames, worst max %.2f px\n", worst);
+    grey_cases("band excursions", cases, 2, 0);
 }
 
 /* The chroma snap under a sliver, run by run: a run that the polish kept within 2.5 px
@@ -287,11 +295,7 @@ static void chroma_snap_runs(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 536, 1}, {0, 532, 0}, {0, 312, 0}, {0, 319, 0}, {3, 319, 0}, {3, 428, 0}};
-    const int n = (int)(sizeof cases / sizeof cases[0]);
-    double worst = 0;
-    for (int k = 0; k < n; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
-    print_message("chroma snap runs: %d frames, worst max %.2f px\n", n, worst);
+    grey_cases("chroma snap runs", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
 /* Grey coupes whose contour lay on the band's lower edge, 4 px inside, where the band
@@ -303,14 +307,7 @@ static void chroma_band_reach(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 527, 1}, {3, 530, 0}};
-    const int n = (int)(sizeof cases / sizeof cases[0]);
-    double worst = 0;
-    for (int k = 0; k < n; k++) {
-        size_t moved = 0;
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, &moved));
-        assert_true(moved > 0);
-    }
-    print_message("chroma band reach: %d frames, worst max %.2f px\n", n, worst);
+    grey_cases("chroma band reach", cases, (int)(sizeof cases / sizeof cases[0]), 1);
 }
 
 /* Grey frames whose contour went out over the backdrop: a spike or a mesa of a few
@@ -324,11 +321,7 @@ static void spikes_and_corners(void **state)
     (void)state;
     static const int cases[][3] = {{0, 426, 0}, {0, 426, 1}, {0, 505, 1}, {3, 314, 0},
                                    {3, 314, 1}, {3, 408, 1}, {0, 330, 0}, {3, 412, 0}};
-    const int n = (int)(sizeof cases / sizeof cases[0]);
-    double worst = 0;
-    for (int k = 0; k < n; k++)
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, NULL));
-    print_message("spikes and corners: %d frames, worst max %.2f px\n", n, worst);
+    grey_cases("spikes and corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
 static void clean_frames_meet_the_floor(void **state)
