@@ -1149,9 +1149,9 @@ static float luma_across(const mc_plane *ch, int nc, double x, double y, double 
 /* Applies the moves off (a vector per point of the closed contour xy, n points; 0 for
  * none) to xy: per component the 9-point median (a point without a move counts as 0: a
  * lone move does not count), and, where longer, the 5-point mean of it (a run's ends
- * ramp out rather than step). off is overwritten. Returns the points moved (0 if out
- * of memory, xy then unchanged). */
-static size_t apply_moves(double *xy, size_t n, double *off)
+ * ramp out rather than step). off is overwritten; moved (n bytes, may be NULL) marks
+ * the points moved. Returns their count (0 if out of memory, xy then unchanged). */
+static size_t apply_moves(double *xy, size_t n, double *off, unsigned char *moved)
 {
     double *med = malloc(2 * n * sizeof *med);
     if (!med)
@@ -1188,6 +1188,8 @@ static size_t apply_moves(double *xy, size_t n, double *off)
         xy[2 * i] += off[2 * i];
         xy[2 * i + 1] += off[2 * i + 1];
         cnt += off[2 * i] != 0 || off[2 * i + 1] != 0;
+        if (moved)
+            moved[i] = off[2 * i] != 0 || off[2 * i + 1] != 0;
     }
     free(med);
     return cnt;
@@ -1304,7 +1306,7 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
             off[2 * i + 1] = e * ny;
         }
     }
-    size_t cnt = apply_moves(xy, n, off);
+    size_t cnt = apply_moves(xy, n, off, NULL);
     free(off);
     return cnt;
 }
@@ -1346,8 +1348,10 @@ static void chroma_across(const mc_plane *ch, int nc, double x, double y, double
  * 1.25 to 8 px out, the backdrop's samples are steady (the projection's rms there under
  * 0.2), and every sample from the point to the crossing is of the object's chroma (0.35
  * or more) and of the backdrop's brightness (to 8/255: a band, not the body's own
- * shading). The moves go through apply_moves. Returns the points moved. */
-static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
+ * shading). The moves go through apply_moves; moved (n bytes, zeroed by the caller;
+ * may be NULL) marks the points moved. Returns their count. */
+static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy,
+                                unsigned char *moved)
 {
     const float CHROMA_MIN = 6.0f / 255, CHROMA_FAINT = 2.5f / 255, LUMA_TOL = 8.0f / 255, BRIGHTER = 2.0f / 255;
     if (n < 8 || nc < 3)
@@ -1415,16 +1419,22 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
             off[2 * i + 1] = e * ny;
         }
     }
-    size_t cnt = apply_moves(xy, n, off);
+    size_t cnt = apply_moves(xy, n, off, moved);
     free(off);
     return cnt;
 }
 
-/* Drops spikes: a short run of points (2 to 14) that the polish or a chroma snap took
+/* Drops spikes: a short run of points (2 to 24) that the polish or a chroma snap took
  * out over the backdrop and back (a JPEG block's chroma bleeding past a grey top: sedan
  * 426's nose, 505's tail). A run is one where, off the chord from the point before it to
  * the point after, its apex lies 1.5 px or more out, and 0.3 times the chord's length,
- * and none of it more than 0.5 px in; and where 1 px in from its apex the frame ch (ox,
+ * and none of it more than 0.5 px in. A lower bulge (its apex 0.12 to 0.3 times the
+ * chord out) counts where the outline runs on along the chord at both ends (over the 5
+ * points beyond each, within 15 degrees of it: a straight flank, never a rounded
+ * corner) and none of its points is one that reach_chroma_band moved out (marked in
+ * moved, n bytes; NULL: no bulge counts): the snake's balloon bowed out over a flank
+ * where a band meets the outline at the backdrop's brightness (SUV 424's tail, 3.1 px),
+ * not a band's chroma. And where 1 px in from its apex the frame ch (ox,
  * oy: xy's origin in it) is the backdrop 4 to 6 px beyond the apex: its brightness to
  * 4/255, its chroma to 6/255 (each averaged over 7 px along the chord), and none of
  * those 7 px 10/255 or more off its brightness. A real protrusion (an antenna's foot, a
@@ -1432,10 +1442,11 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
  * The longest such run from a point goes; the chord takes its place, points about
  * spacing apart. Only over the upper half of the outline: below, beyond a tyre's foot
  * lies its shadow, no backdrop. Returns the new count. */
-static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing)
+static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing,
+                          const unsigned char *moved)
 {
-    const size_t SPIKE_MAX = 14;
-    const double SPIKE_H = 1.5, SPIKE_RATIO = 0.3;
+    const size_t SPIKE_MAX = 24, FLANK = 5;
+    const double SPIKE_H = 1.5, SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966;
     const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
     if (n < 32)
         return n;
@@ -1464,8 +1475,22 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
                 }
                 hmin = fmin(hmin, h);
             }
-            if (hmax < SPIKE_H || hmax < SPIKE_RATIO * c || hmin < -0.5)
+            if (hmax < SPIKE_H || hmax < BULGE_RATIO * c || hmin < -0.5)
                 continue;
+            if (hmax < SPIKE_RATIO * c) { /* a bulge: on a straight flank, not the band's chroma */
+                if (!moved || j + FLANK >= n || m < 1)
+                    continue;
+                /* before: the points already kept (i's copy last), or the tail's at the start */
+                const double *pb = m > FLANK ? xy + 2 * (m - 1 - FLANK) : xy + 2 * ((i + n - FLANK) % n);
+                double bx = xy[2 * (m - 1)] - pb[0], by = xy[2 * (m - 1) + 1] - pb[1];
+                double fx = xy[2 * (j + FLANK)] - xy[2 * j], fy = xy[2 * (j + FLANK) + 1] - xy[2 * j + 1];
+                double lb2 = hypot(bx, by), lf = hypot(fx, fy);
+                int mv = lb2 <= 0 || lf <= 0 || (bx * ux + by * uy) < FLANK_COS * lb2 || (fx * ux + fy * uy) < FLANK_COS * lf;
+                for (size_t q = i; q <= j && !mv; q++)
+                    mv = moved[q];
+                if (mv)
+                    continue;
+            }
             float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4], lone[7], li = 0, lb = 0, d2 = 0;
             const double ax = xy[2 * ap] + ox, ay = xy[2 * ap + 1] + oy;
             for (int t = -3; t <= 3; t++) {
@@ -2599,8 +2624,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             free(keep);
         }
         if (!out->from_alpha && !p.keep_shadow && mask_close) {
-            out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0);
-            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px);
+            unsigned char *moved = calloc(nr ? nr : 1, 1); /* NULL: drop_spikes takes no bulge */
+            out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
+            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved);
+            free(moved);
         }
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;

@@ -312,14 +312,17 @@ static void chroma_band_reach(void **state)
 
 /* Grey frames whose contour went out over the backdrop: a spike or a mesa of a few
  * points that a JPEG block's chroma drew out past the top (sedan 426 3.67 -> 2.76 px,
- * 426 with a contact shadow 3.90 -> 2.34, 505 with one 3.35 -> 1.49), and a coupe's
- * tail corner that a bridge rounded 4 px out (314 3.94 -> 1.47, with a contact shadow
- * 3.78 -> 1.71); with the frames whose notches at a corner must still be bridged
- * (coupe 408 with a contact shadow, sedan 330, coupe 412). */
+ * 426 with a contact shadow 3.90 -> 2.34, 505 with one 3.35 -> 1.49), a low bulge the
+ * snake bowed out over a straight flank where the band meets it at the backdrop's
+ * brightness (SUV 424's tail, 3.12 -> 2.02), and a coupe's tail corner that a bridge
+ * rounded 4 px out (314 3.94 -> 1.47, with a contact shadow 3.78 -> 1.71); with the
+ * frames whose notches at a corner must still be bridged (coupe 408 with a contact
+ * shadow, sedan 330, coupe 412) and whose rounded tail corner, at the band's chroma,
+ * must not be cut by a bulge's chord (coupe 516, in chroma_band_reach). */
 static void spikes_and_corners(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 426, 0}, {0, 426, 1}, {0, 505, 1}, {3, 314, 0},
+    static const int cases[][3] = {{0, 426, 0}, {0, 426, 1}, {0, 505, 1}, {2, 424, 0}, {3, 314, 0},
                                    {3, 314, 1}, {3, 408, 1}, {0, 330, 0}, {3, 412, 0}};
     grey_cases("spikes and corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
