@@ -1804,8 +1804,10 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * corner. Failing that, the same reach may start up to 16 points before the dip (the
  * drop to the band's edge can be long and rounded). These tries want the dip 3 px deep
  * and entered by a drop (its depth changes by 1.6 px or more over two points: it falls
- * to the band's edge); a shallow dip, a wall's seam that meets a rounded nose, and a
- * rough but gradual run stay.
+ * to the band's edge), and its points 3 px or more inside the chord between its ends,
+ * not only inside the curve (a coupe's concave rear window, 631 with a contact shadow:
+ * a late start's curve from the flat roof went 3 px out over the backdrop); a shallow
+ * dip, a wall's seam that meets a rounded nose, and a rough but gradual run stay.
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
@@ -1959,6 +1961,11 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         if (bulge > fmax(1.5, 1.75 * in))
                             continue;
                     }
+                    double sag = -1e30; /* how far the dip's points lie inside its chord */
+                    for (long q = i + 1; q < j && stage; q++)
+                        sag = fmax(sag, sg * ((jx - ix) / L * (P[2 * q + 1] - iy) - (jy - iy) / L * (P[2 * q] - ix)));
+                    if (stage && sag < 3.0)
+                        continue;
                     if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
                         (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
                         best = depth;

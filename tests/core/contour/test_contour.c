@@ -264,13 +264,16 @@ static void grey_cases(const char *name, const int (*cases)[3], int n, int chrom
  * And the wedge a band leaves on a sloping deck: the contour drops to the band's edge,
  * runs along it and meets the outline 30-60 px on, its flanks rough where the edge is
  * faint (sedan 310, coupes 514, 528 and 539: 10.3, 7.0, 6.7 and 9.0 px before), now
- * bridged by the fitted-flank and long-reach tries. */
+ * bridged by the fitted-flank and long-reach tries. And a coupe's concave rear window,
+ * no dip, that a late start bridged from the flat roof, the curve 3 px out over the
+ * backdrop (631 with a contact shadow, 3.04 -> 1.69 px since those tries want the dip's
+ * points 3 px inside its chord). */
 static void top_dips(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
                                    {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}, {3, 530, 1},
-                                   {0, 528, 1}};
+                                   {0, 528, 1}, {3, 631, 1}};
     grey_cases("dips on the top", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
