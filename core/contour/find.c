@@ -1478,7 +1478,7 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
             if (hmax < SPIKE_H || hmax < BULGE_RATIO * c || hmin < -0.5)
                 continue;
             if (hmax < SPIKE_RATIO * c) { /* a bulge: on a straight flank, not the band's chroma */
-                if (!moved || j + FLANK >= n || m < 1)
+                if (!moved || j + FLANK >= n)
                     continue;
                 /* before: the points already kept (i's copy last), or the tail's at the start */
                 const double *pb = m > FLANK ? xy + 2 * (m - 1 - FLANK) : xy + 2 * ((i + n - FLANK) % n);
@@ -1961,13 +1961,13 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         if (bulge > fmax(1.5, 1.75 * in))
                             continue;
                     }
-                    double sag = -1e30; /* how far the dip's points lie inside its chord */
-                    for (long q = i + 1; q < j && stage; q++)
-                        sag = fmax(sag, sg * ((jx - ix) / L * (P[2 * q + 1] - iy) - (jy - iy) / L * (P[2 * q] - ix)));
-                    if (stage && sag < 3.0)
-                        continue;
                     if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
                         (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
+                        double sag = -1e30; /* how far the dip's points lie inside its chord */
+                        for (long q = i + 1; q < j && stage; q++)
+                            sag = fmax(sag, sg * ((jx - ix) / L * (P[2 * q + 1] - iy) - (jy - iy) / L * (P[2 * q] - ix)));
+                        if (stage && sag < 3.0)
+                            continue;
                         best = depth;
                         bi = i;
                         bj = j;
