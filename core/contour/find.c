@@ -44,9 +44,12 @@ static void mask_rows(const unsigned char *m, int w, int h, int *y0, int *y1)
  * cuts a slit into the mask: a thin run of backdrop along the band, which the snake
  * would follow in. Per column, a gap of up to `gap` rows with the object above and below
  * it is a slit's cross-section; where such cross-sections run on along a row for `len`
- * columns or more (a slit, not a notch), they are filled. Only over the object's upper
- * 60 %: lower down a thin light gap between the sill and a contact shadow is the floor's
- * (open_floor_gaps). tmp: w * h bytes. Returns the pixels filled. */
+ * columns or more (a slit, not a notch), they are filled, and with them the shorter runs
+ * of the same slit that touch them from above or below (its slanted edge: SUV 720 with a
+ * contact shadow kept a wedge one row tall, 17 columns long, and the snake went 20 px
+ * in along it). Only over the object's upper 60 %: lower down a thin light gap between
+ * the sill and a contact shadow is the floor's (open_floor_gaps). tmp: w * h bytes.
+ * Returns the pixels filled. */
 static size_t close_slits(unsigned char *m, int w, int h, int gap, int len, unsigned char *tmp)
 {
     int y0, y1;
@@ -80,10 +83,36 @@ static size_t close_slits(unsigned char *m, int w, int h, int gap, int len, unsi
             if (e - x >= len)
                 for (int k = x; k < e; k++) {
                     m[(size_t)y * w + k] = 1;
+                    tmp[(size_t)y * w + k] = 2;
                     out++;
                 }
             x = e;
         }
+    /* a shorter run of the same slit (its slanted edge) goes with it: one that touches
+     * a filled run above or below, as many passes as a slit has rows */
+    for (int pass = 0; pass < gap; pass++) {
+        size_t more = 0;
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w;) {
+                if (tmp[(size_t)y * w + x] != 1) {
+                    x++;
+                    continue;
+                }
+                int e = x, touch = 0;
+                for (; e < w && tmp[(size_t)y * w + e] == 1; e++)
+                    touch |= (y > 0 && tmp[(size_t)(y - 1) * w + e] == 2) || (y + 1 < h && tmp[(size_t)(y + 1) * w + e] == 2);
+                if (touch)
+                    for (int k = x; k < e; k++) {
+                        m[(size_t)y * w + k] = 1;
+                        tmp[(size_t)y * w + k] = 2;
+                        more++;
+                    }
+                x = e;
+            }
+        out += more;
+        if (!more)
+            break;
+    }
     return out;
 }
 

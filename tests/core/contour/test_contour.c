@@ -214,16 +214,18 @@ static void grey_band_seeds(void **state)
 /* A grey SUV whose band runs out through its tail at the backdrop's brightness: the
  * mask had a slit along the band, 1-4 working px thick and a third of the body long,
  * and the snake followed it in (mean 12-17 px, max 134-140 px, before). The slit is
- * filled now. */
+ * filled now. And one whose slit's slanted edge left a wedge a row tall and shorter
+ * than a slit, which the snake followed 20 px in (seed 720 with a contact shadow,
+ * 19.8 px before): it goes with the rest of the slit. */
 static void band_slit(void **state)
 {
     (void)state;
-    for (unsigned seed = 338; seed <= 339; seed++)
-        for (int contact = 0; contact < 2; contact++) {
-            size_t slit;
-            scored_case(2, 1, seed, contact, &slit, NULL, NULL);
-            assert_true(slit > 0);
-        }
+    static const unsigned seeds[][2] = {{338, 0}, {338, 1}, {339, 0}, {339, 1}, {720, 1}};
+    for (size_t k = 0; k < sizeof seeds / sizeof seeds[0]; k++) {
+        size_t slit;
+        scored_case(2, 1, seeds[k][0], (int)seeds[k][1], &slit, NULL, NULL);
+        assert_true(slit > 0);
+    }
 }
 
 /* A grey sedan's and coupe's deck under a band as bright as the backdrop, with a
