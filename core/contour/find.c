@@ -1980,23 +1980,23 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     }
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
+                    /* in: how far the dip's points lie inside the chord between its ends */
+                    const double ux = (jx - ix) / L, uy = (jy - iy) / L;
+                    double in = -1e30;
+                    for (long q = i + 1; q < j; q++)
+                        in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
                     if (depth >= 1.5 && steep < 2.5) {
                         /* a corner rounder than the flanks' curve is no notch */
-                        double ux = (jx - ix) / L, uy = (jy - iy) / L, in = -1e30, bulge = 0;
-                        for (long q = i + 1; q < j; q++)
-                            in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
+                        double bulge = 0;
                         for (int s = 0; s <= M; s++)
                             bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
                         if (bulge > fmax(1.5, 1.75 * in))
                             continue;
                     }
+                    if (stage && in < 3.0) /* a deck's dip sags inside its chord, not only the curve */
+                        continue;
                     if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
                         (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
-                        double sag = -1e30; /* how far the dip's points lie inside its chord */
-                        for (long q = i + 1; q < j && stage; q++)
-                            sag = fmax(sag, sg * ((jx - ix) / L * (P[2 * q + 1] - iy) - (jy - iy) / L * (P[2 * q] - ix)));
-                        if (stage && sag < 3.0)
-                            continue;
                         best = depth;
                         bi = i;
                         bj = j;
