@@ -1453,11 +1453,15 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
     return cnt;
 }
 
-/* Drops spikes: a short run of points (2 to 24) that the polish or a chroma snap took
- * out over the backdrop and back (a JPEG block's chroma bleeding past a grey top: sedan
- * 426's nose, 505's tail). A run is one where, off the chord from the point before it to
- * the point after, its apex lies 1.5 px or more out, and 0.3 times the chord's length,
- * and none of it more than 0.5 px in. A lower bulge (its apex 0.12 to 0.3 times the
+/* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
+ * took out over the backdrop and back (a JPEG block's chroma bleeding past a grey top:
+ * sedan 426's nose, 505's tail). A run is one where, off the chord from the point before
+ * it to the point after, its apex lies h_lo to h_hi px out, and 0.3 times the chord's
+ * length, and none of it more than 0.5 px in; and where the apex lies out past both
+ * flanks' lines (each through the run's end and the point 5 beyond it) by a quarter of
+ * its height or more: a spike sticks out of the outline, a rounded corner that a band
+ * meets at the backdrop's brightness lies inside its flanks' lines (coupe 705's tail:
+ * its corner went for a chord, 3.3 px in). A lower bulge (its apex 0.12 to 0.3 times the
  * chord out) counts where the outline runs on along the chord at both ends (over the 5
  * points beyond each, within 15 degrees of it: a straight flank, never a rounded
  * corner) and none of its points is one that reach_chroma_band moved out (marked in
@@ -1472,10 +1476,10 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
  * spacing apart. Only over the upper half of the outline: below, beyond a tyre's foot
  * lies its shadow, no backdrop. Returns the new count. */
 static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing,
-                          const unsigned char *moved)
+                          const unsigned char *moved, size_t run_max, double h_lo, double h_hi)
 {
-    const size_t SPIKE_MAX = 24, FLANK = 5;
-    const double SPIKE_H = 1.5, SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966;
+    const size_t FLANK = 5;
+    const double SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966, WEDGE = 0.25;
     const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
     if (n < 32)
         return n;
@@ -1485,7 +1489,7 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
         xy[2 * m] = xy[2 * i];
         xy[2 * m + 1] = xy[2 * i + 1];
         m++;
-        for (size_t L = SPIKE_MAX; L >= 2 && xy[2 * i + 1] < ymid; L--) {
+        for (size_t L = run_max; L >= 2 && xy[2 * i + 1] < ymid; L--) {
             size_t j = i + L + 1;
             if (j >= n)
                 continue;
@@ -1504,17 +1508,30 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
                 }
                 hmin = fmin(hmin, h);
             }
-            if (hmax < SPIKE_H || hmax < BULGE_RATIO * c || hmin < -0.5)
+            if (hmax < h_lo || hmax > h_hi || hmax < BULGE_RATIO * c || hmin < -0.5)
                 continue;
-            if (hmax < SPIKE_RATIO * c) { /* a bulge: on a straight flank, not the band's chroma */
-                if (!moved || j + FLANK >= n)
-                    continue;
-                /* before: the points already kept (i's copy last), or the tail's at the start */
+            /* the flanks: the 5 points before the run (those already kept, i's copy last, or
+             * the tail's at the start) and the 5 after it */
+            const int flanks = j + FLANK < n;
+            const double *pi = xy + 2 * (m - 1), *pj = xy + 2 * j, *pa = xy + 2 * ap;
+            double bx = 0, by = 0, fx = 0, fy = 0, bl = 0, fl = 0;
+            if (flanks) {
                 const double *pb = m > FLANK ? xy + 2 * (m - 1 - FLANK) : xy + 2 * ((i + n - FLANK) % n);
-                double bx = xy[2 * (m - 1)] - pb[0], by = xy[2 * (m - 1) + 1] - pb[1];
-                double fx = xy[2 * (j + FLANK)] - xy[2 * j], fy = xy[2 * (j + FLANK) + 1] - xy[2 * j + 1];
-                double lb2 = hypot(bx, by), lf = hypot(fx, fy);
-                int mv = lb2 <= 0 || lf <= 0 || (bx * ux + by * uy) < FLANK_COS * lb2 || (fx * ux + fy * uy) < FLANK_COS * lf;
+                bx = pi[0] - pb[0];
+                by = pi[1] - pb[1];
+                fx = pj[2 * FLANK] - pj[0];
+                fy = pj[2 * FLANK + 1] - pj[1];
+                bl = hypot(bx, by);
+                fl = hypot(fx, fy);
+            }
+            if (hmax >= SPIKE_RATIO * c) { /* a spike: out past both flanks' lines */
+                if (flanks && bl > 0 && fl > 0 &&
+                    fmin(orient * ((pa[0] - pi[0]) * by - (pa[1] - pi[1]) * bx) / bl,
+                         orient * ((pa[0] - pj[0]) * fy - (pa[1] - pj[1]) * fx) / fl) < WEDGE * hmax)
+                    continue;
+            } else { /* a bulge: on a straight flank, not the band's chroma */
+                int mv = !moved || !flanks || bl <= 0 || fl <= 0 || (bx * ux + by * uy) < FLANK_COS * bl ||
+                         (fx * ux + fy * uy) < FLANK_COS * fl;
                 for (size_t q = i; q <= j && !mv; q++)
                     mv = moved[q];
                 if (mv)
@@ -2638,7 +2655,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
         for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
             mc_contour_polish_tensor(T, res, nr, reach);
-        if (!out->from_alpha && !p.keep_shadow && mask_close)
+        const int on_backdrop = !out->from_alpha && !p.keep_shadow && mask_close; /* a studio's, no alpha */
+        if (on_backdrop)
             out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
         if (pocket)
             nr = snap_to_chroma(res, nr, snapy, rw);
@@ -2648,6 +2666,13 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             nr = drop_notches(res, nr, plines, npl, rx0, ry0, sx, sy);
         if (fband.on)
             nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
+        /* small spikes go before the bridges too: a bridge's end on one tilts its curve out
+         * over the backdrop (sedan 817's hood with a contact shadow, on a bump 1.9 px out:
+         * 3.4 px); only clear ones (1.6-3 px, 12 points at most): a bigger or fainter
+         * "spike" there can be the outline itself between two dips of a band, that a
+         * bridge needs as its end (coupes 426 and 514) */
+        if (on_backdrop)
+            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, NULL, 12, 1.6, 3.0);
         {
             /* no notch is bridged at the floor's strip: a tyre's foot meets it there */
             unsigned char *keep = NULL;
@@ -2659,10 +2684,13 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep);
             free(keep);
         }
-        if (!out->from_alpha && !p.keep_shadow && mask_close) {
+        if (on_backdrop) {
+            /* a bridge's curve can end up short of a faint step that the contour before it
+             * was too far in to see (sedan 820's deck: 3.05 -> 1.86 px) */
+            out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
             unsigned char *moved = calloc(nr ? nr : 1, 1); /* NULL: drop_spikes takes no bulge */
             out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
-            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved);
+            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
             free(moved);
         }
         for (size_t i = 0; i < nr; i++) {

@@ -332,6 +332,24 @@ static void spikes_and_corners(void **state)
     grey_cases("spikes and corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
+/* Grey frames where a bridge's end lay on a small bump 1.5-3 px out over the backdrop,
+ * its curve tilted out with it (sedan 817 with a contact shadow 3.36 -> 1.64 px, 816
+ * with one 3.89 -> 1.87, coupe 818 3.83 -> 1.68 and with a contact shadow 3.97 -> 1.65,
+ * 837 with one 3.14 -> 2.79, sedan 633 with one 5.88 -> 1.55): small spikes go before
+ * the bridges too. A coupe's rounded tail corner, at the backdrop's brightness, that
+ * went for a spike's chord (705, 3.33 -> 2.95): a spike sticks out past its flanks'
+ * lines. A sedan's deck where the bridge's curve ended short of a faint step (820,
+ * 3.05 -> 1.86): the outer step's reach runs again after the bridges. With the frames
+ * whose bigger or fainter bumps before a band's dip are the outline the bridge needs
+ * as its end (coupes 426 and 514 with a contact shadow, 503). */
+static void bridge_ends(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 817, 1}, {0, 816, 1}, {3, 818, 0}, {3, 818, 1}, {3, 837, 1}, {0, 633, 1},
+                                   {3, 705, 0}, {0, 820, 0}, {3, 426, 1}, {3, 514, 1}, {3, 503, 0}};
+    grey_cases("bridge ends", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 static void clean_frames_meet_the_floor(void **state)
 {
     (void)state;
@@ -539,7 +557,7 @@ int main(void)
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
-        cmocka_unit_test(chroma_band_reach),     cmocka_unit_test(spikes_and_corners),
-        cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
+        cmocka_unit_test(bridge_ends),                 cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
