@@ -18,6 +18,7 @@ enum { SHARP_DEG = 30 };               /* a template turn that makes a corner an
 static const double APEX_REACH = 0.01; /* of the perimeter, around the guess */
 static const double STRONG_FRAC = 0.7; /* the photo's corner must be this sharp to anchor */
 static const double PHI_W = 0.01;      /* weight of the template's proportions in the polyline fit */
+static const double COLLAPSE = 0.15;   /* two codes closer than this of the template's spacing: one goes */
 #include <stdlib.h>
 #include <string.h>
 
@@ -677,6 +678,24 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                         wq = act[q];
                     }
                 }
+                /* two codes on one spot: a fit that slid a vertex onto its neighbour (the
+                 * polygon then has a corner fewer than it claims, and the morph squeezes
+                 * the template's panel between them to nothing: the Tesla's roof_front on
+                 * its windscreen's base, 542 elements past an error limit). Two codes
+                 * closer, for the stretch, than COLLAPSE of what the template has them:
+                 * the one of the two that turns less in the template goes by arc length
+                 * (an anchor stays) */
+                for (size_t q = 0; q < na && wq == SIZE_MAX; q++)
+                    for (int side = 0; side < 2 && wq == SIZE_MAX; side++) {
+                        size_t o = side ? q + 1 : q - 1; /* the neighbour; na or -1: an anchor */
+                        const mc_feature *fq = &prof->features[(a + 1 + act[q]) % F];
+                        const mc_feature *fo = o < na ? &prof->features[(a + 1 + act[o]) % F] : &prof->features[side ? b : a];
+                        const double *pv = have_cp ? V[q] : uv + 2 * vert[q];
+                        const double *po = o < na ? (have_cp ? V[o] : uv + 2 * vert[o]) : uv + 2 * idx[side ? b : a];
+                        if (hypot(po[0] - pv[0], po[1] - pv[1]) / len <
+                            COLLAPSE * hypot(fo->uv[0] - fq->uv[0], fo->uv[1] - fq->uv[1]) / tl)
+                            wq = o < na && fabs(tturn[fo->index]) < fabs(tturn[fq->index]) ? act[o] : act[q];
+                    }
                 if (wq == SIZE_MAX)
                     break;
                 dropped[wq] = 1;

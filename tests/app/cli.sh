@@ -157,6 +157,12 @@ if [ -d "$DATA/car_photos" ]; then
   "$M" run --template sedan --image "$DATA/car_photos/pk_Tesla_Model_YL.jpg" -o run_tesla >/dev/null 2>tesla.err
   check "run on the real Tesla photo exports a morph, not a rough one" sh -c '[ -f run_tesla/model.glb ] &&
     ! grep -q "rough morph" tesla.err && grep -q "\"warnings\":.*\[\]" run_tesla/report.json'
+  # a 1 px change on its roof once slid the fit's codes along by one, roof_front onto the
+  # windscreen's base (542 elements past an error limit): no two codes on one spot
+  check "the Tesla's roof_front is the windscreen's top, not its base" node -e '
+    const r = JSON.parse(require("fs").readFileSync("run_tesla/report.json"));
+    const f = r.features.find(x => x.name === "roof_front"), w = r.features.find(x => x.name === "windshield_base");
+    process.exit(f && w && Math.hypot(f.x_px - w.x_px, f.y_px - w.y_px) > 200 ? 0 : 1)'
   # the Bronco (a lifted truck on oversize tyres): exported, but said to be rough
   "$M" run --template sedan --image "$DATA/car_photos/pk_1979_Ford_Bronco.png" -o run_bronco >/dev/null 2>bronco.err; rc=$?
   check "run on the Bronco: exit 0, a rough morph, said on stderr and in the report" sh -c '[ "$0" = 0 ] &&
