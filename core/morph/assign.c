@@ -685,17 +685,24 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                  * closer, for the stretch, than COLLAPSE of what the template has them:
                  * the one of the two that turns less in the template goes by arc length
                  * (an anchor stays) */
-                for (size_t q = 0; q < na && wq == SIZE_MAX; q++)
-                    for (int side = 0; side < 2 && wq == SIZE_MAX; side++) {
-                        size_t o = side ? q + 1 : q - 1; /* the neighbour; na or -1: an anchor */
-                        const mc_feature *fq = &prof->features[(a + 1 + act[q]) % F];
-                        const mc_feature *fo = o < na ? &prof->features[(a + 1 + act[o]) % F] : &prof->features[side ? b : a];
-                        const double *pv = have_cp ? V[q] : uv + 2 * vert[q];
-                        const double *po = o < na ? (have_cp ? V[o] : uv + 2 * vert[o]) : uv + 2 * idx[side ? b : a];
-                        if (hypot(po[0] - pv[0], po[1] - pv[1]) / len <
-                            COLLAPSE * hypot(fo->uv[0] - fq->uv[0], fo->uv[1] - fq->uv[1]) / tl)
-                            wq = o < na && fabs(tturn[fo->index]) < fabs(tturn[fq->index]) ? act[o] : act[q];
-                    }
+                for (size_t r = 0; r <= na && wq == SIZE_MAX; r++) { /* the pair r - 1, r; -1 and na: the anchors */
+                    const size_t l = r - 1;
+                    if (l >= na && r >= na)
+                        break; /* no code between the anchors */
+                    const mc_feature *fl = l < na ? &prof->features[(a + 1 + act[l]) % F] : &prof->features[a];
+                    const mc_feature *fr = r < na ? &prof->features[(a + 1 + act[r]) % F] : &prof->features[b];
+                    const double *pl = l < na ? (have_cp ? V[l] : uv + 2 * vert[l]) : uv + 2 * idx[a];
+                    const double *pr = r < na ? (have_cp ? V[r] : uv + 2 * vert[r]) : uv + 2 * idx[b];
+                    if (hypot(pr[0] - pl[0], pr[1] - pl[1]) / len >=
+                        COLLAPSE * hypot(fr->uv[0] - fl->uv[0], fr->uv[1] - fl->uv[1]) / tl)
+                        continue;
+                    if (l >= na) /* the anchor stays */
+                        wq = act[r];
+                    else if (r >= na || fabs(tturn[fl->index]) <= fabs(tturn[fr->index]))
+                        wq = act[l];
+                    else
+                        wq = act[r];
+                }
                 if (wq == SIZE_MAX)
                     break;
                 dropped[wq] = 1;
