@@ -2,9 +2,11 @@
  * ground truth): for each case, how many frames meet the issue's floor (mean < 0.5 px,
  * p95 < 1 px, max < 3 px), the worst mean, p95 and max, and the frames that miss it.
  * The tests assert the floor on fixed seeds; this prints how far it holds beyond them.
- * usage: contour_seeds [FIRST_SEED [COUNT [grey]]]   (default 300 30: seeds 300-329 per style;
- * grey: only the grey bodies' frames with shadow and band, and with a contact shadow too,
- * the open case)
+ * usage: contour_seeds [FIRST_SEED [COUNT [grey] [frames]]]   (default 300 30: seeds 300-329
+ * per style; grey: only the grey bodies' frames with shadow and band, and with a contact
+ * shadow too, the open case; frames: also one line for every frame, "frame STYLE COLOUR
+ * SEED CONTACT MEAN P95 MAX", so two builds' runs can be compared frame by frame, e.g.
+ * with join or paste)
  * cases: clay and dark bodies with a soft shadow and a specular band; grey bodies with
  * both (the band meets the outline at the backdrop's brightness); a contact shadow under
  * all three colours; clean frames (no shadow, no band).
@@ -94,7 +96,17 @@ static size_t missed_evidence(const studio_frame *f, int w, int h, const double 
 int main(int argc, char **argv)
 {
     unsigned first = argc > 1 ? (unsigned)atoi(argv[1]) : 300, count = argc > 2 ? (unsigned)atoi(argv[2]) : 30;
-    int grey_only = argc > 3 && strcmp(argv[3], "grey") == 0;
+    int grey_only = 0, frames = 0;
+    for (int a = 3; a < argc; a++) {
+        if (strcmp(argv[a], "grey") == 0)
+            grey_only = 1;
+        else if (strcmp(argv[a], "frames") == 0)
+            frames = 1;
+        else {
+            fprintf(stderr, "contour_seeds: unknown argument '%s' (grey, frames)\n", argv[a]);
+            return 2;
+        }
+    }
     static const sweep_case all_cases[] = {
         {"clay and dark, shadow and band", {0, 2, 0}, 2, 1, 1, 0},
         {"grey, shadow and band", {1, 0, 0}, 1, 1, 1, 0},
@@ -140,6 +152,9 @@ int main(int argc, char **argv)
                     wm = sc.mean > wm ? sc.mean : wm;
                     wp = sc.p95 > wp ? sc.p95 : wp;
                     wx = sc.max > wx ? sc.max : wx;
+                    if (frames)
+                        printf("frame %d %d %u %d %.3f %.3f %.2f\n", style, c->colours[ci], s, c->contact, sc.mean,
+                               sc.p95, sc.max);
                     if (!ok)
                         printf("  %-30s %-9s colour %d seed %u: mean %.3f p95 %.3f max %.2f px\n", c->name,
                                style_name[style], c->colours[ci], s, sc.mean, sc.p95, sc.max);
