@@ -1845,19 +1845,27 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * The top is then also where the run before the dip faces up (the drop itself does
  * not). First, with the same reach, a flank may instead be straight as a line fitted
  * to its 9 points is, to 1.2 px, the two lines within 11 degrees of each other (the
- * curve then takes their directions). Then the dip may reach 64 px if the flanks keep
- * within 11 degrees of each other: a long dip is bridged along one deck, never round a
- * corner. Failing that, the same reach may start up to 16 points before the dip (the
- * drop to the band's edge can be long and rounded). These tries want the dip 3 px deep
- * and entered by a drop (its depth changes by 1.6 px or more over two points: it falls
- * to the band's edge), and its points 3 px or more inside the chord between its ends,
- * not only inside the curve (a coupe's concave rear window, 631 with a contact shadow:
- * a late start's curve from the flat roof went 3 px out over the backdrop); a shallow
- * dip, a wall's seam that meets a rounded nose, and a rough but gradual run stay.
+ * curve then takes their directions). Then the dip (its marks grouped over 64 px) may
+ * reach 80 px if the flanks keep within 11 degrees of each other: a long dip is bridged
+ * along one deck, never round a corner. Failing that, the same reach may start up to 16
+ * points before the dip (the drop to the band's edge can be long and rounded). A dip
+ * longer than 64 px must lie 6 px or more inside its chord, and its points may then lie
+ * outside the curve by a tenth of its depth (a 10 px dip's rough end): a band along a
+ * long deck at the backdrop's brightness leaves a deep dip (sedan 1029's deck, 73 px:
+ * 9.4 -> 1.5 px; 607's with a contact shadow, 7.3 -> 3.6), while a reach past 64 px to
+ * a shallower one went round a coupe's tail (308 and 633: 1.8 -> 2.7 and 3.4 px), and
+ * the looser end on shorter reaches moved the photographs' bridges. These tries want
+ * the dip 3 px deep and entered by a drop (its depth changes by 1.6 px or more over two
+ * points: it falls to the band's edge), and its points 3 px or more inside the chord
+ * between its ends, not only inside the curve (a coupe's concave rear window, 631 with
+ * a contact shadow: a late start's curve from the flat roof went 3 px out over the
+ * backdrop); a shallow dip, a wall's seam that meets a rounded nose, and a rough but
+ * gradual run stay.
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
 {
-    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(64 / spacing + 0.5);
+    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(80 / spacing + 0.5),
+              SG = (int)(64 / spacing + 0.5);
     const int E = 5, EL = 16, M = 32, FK = 8;
     const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
@@ -1927,8 +1935,9 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
             const int top = stage ? 1 : top0;
             const int Sg = stage >= 2 ? SL : top ? ST : S;
             const double flat = top ? 0.9 : 0.6;
+            const int Sd = stage >= 2 ? SG : Sg; /* the marks that make one dip: the long reach's 64 px */
             g1 = k;
-            for (long q = k + 1; q < (long)n - R && q - g1 <= Sg / 2 && q - g0 <= Sg; q++)
+            for (long q = k + 1; q < (long)n - R && q - g1 <= Sd / 2 && q - g0 <= Sd; q++)
                 if (dent[q] == 1)
                     g1 = q;
             if (!stage)
@@ -2010,9 +2019,12 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         if (bulge > fmax(1.5, 1.75 * in))
                             continue;
                     }
+                    if (j - i > SG && in < 6.0) /* past 64 px, only a deep dip */
+                        continue;
+                    const double out_max = j - i > SG ? fmax(0.5, 0.1 * depth) : 0.5; /* its rough end */
                     if (stage && in < 3.0) /* a deck's dip sags inside its chord, not only the curve */
                         continue;
-                    if (outside <= 0.5 && depth >= (stage ? 3.0 : 1.5) &&
+                    if (outside <= out_max && depth >= (stage ? 3.0 : 1.5) &&
                         (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
                         best = depth;
                         bi = i;

@@ -269,13 +269,15 @@ static void grey_cases(const char *name, const int (*cases)[3], int n, int chrom
  * bridged by the fitted-flank and long-reach tries. And a coupe's concave rear window,
  * no dip, that a late start bridged from the flat roof, the curve 3 px out over the
  * backdrop (631 with a contact shadow, 3.04 -> 1.69 px since those tries want the dip's
- * points 3 px inside its chord). */
+ * points 3 px inside its chord). And a sedan's deck where the band meets the outline
+ * over 73 px, too long for a 64 px reach, the dip's rough end 0.6 px out past the curve
+ * (1029 without and with a contact shadow, 9.35 and 9.48 px before). */
 static void top_dips(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
                                    {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}, {3, 530, 1},
-                                   {0, 528, 1}, {3, 631, 1}};
+                                   {0, 528, 1}, {3, 631, 1}, {0, 1029, 0}, {0, 1029, 1}};
     grey_cases("dips on the top", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
