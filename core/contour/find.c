@@ -1838,7 +1838,8 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * only a dip entered by a drop (its depth changes by 2.5 px or more over two points:
  * coupe 408's notch at its tail). The dip's
  * points give way to the curve's, about spacing apart. Points marked in keep (may be
- * NULL) are never bridged.
+ * NULL) are never bridged. long_bulge takes the place of 1.75 for a dip longer than
+ * 24 px on the first try (the outermost-ridge contour's: 1.0, see mc_contour_find).
  * A dip on the top that finds no bridge so gets three more tries, for a band lying along
  * a sloping deck: there the contour drops to the band's edge, runs along it and meets
  * the outline again 30-60 px on, and the flanks are rough where the edge is faint.
@@ -1862,7 +1863,8 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * backdrop); a shallow dip, a wall's seam that meets a rounded nose, and a rough but
  * gradual run stay.
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
-static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep)
+static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
+                             double long_bulge)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(80 / spacing + 0.5),
               SG = (int)(64 / spacing + 0.5);
@@ -2016,7 +2018,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         double bulge = 0;
                         for (int s = 0; s <= M; s++)
                             bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
-                        if (bulge > fmax(1.5, 1.75 * in))
+                        if (bulge > fmax(1.5, (!stage && j - i > S ? long_bulge : 1.75) * in))
                             continue;
                     }
                     if (j - i > SG && in < 6.0) /* past 64 px, only a deep dip */
@@ -2663,47 +2665,103 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         }
         size_t rcap = nr + 8; /* res's room, in points: the steps below may reallocate it */
         mc_polygon_resample(poly, np, p.spacing_px, res, rcap, &nr);
-        /* passes of shrinking reach: points can walk into a corner the snake rounded */
-        double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
-        for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
-            mc_contour_polish_tensor(T, res, nr, reach);
         const int on_backdrop = !out->from_alpha && !p.keep_shadow && mask_close; /* a studio's, no alpha */
-        if (on_backdrop)
-            out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
-        if (pocket)
-            nr = snap_to_chroma(res, nr, snapy, rw);
-        nr = cut_loops(res, nr, 40);
-        nr = drop_excursions(res, nr);
-        if (pocket)
-            nr = drop_notches(res, nr, plines, npl, rx0, ry0, sx, sy);
-        if (fband.on)
-            nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
-        /* small spikes go before the bridges too: a bridge's end on one tilts its curve out
-         * over the backdrop (sedan 817's hood with a contact shadow, on a bump 1.9 px out:
-         * 3.4 px); only clear ones (1.6-3 px, 12 points at most): a bigger or fainter
-         * "spike" there can be the outline itself between two dips of a band, that a
-         * bridge needs as its end (coupes 426 and 514) */
-        if (on_backdrop)
-            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, NULL, 12, 1.6, 3.0);
-        {
-            /* no notch is bridged at the floor's strip: a tyre's foot meets it there */
-            unsigned char *keep = NULL;
-            if (fband.on && (keep = malloc(nr)))
-                for (size_t i = 0; i < nr; i++) {
-                    double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
-                    keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
+        /* Two readings of a studio frame's top, each polished and carried through the steps
+         * below: the nearest ridge (alt 0), and the outermost ridge where the contour faces
+         * up (alt 1, mc_contour_polish_outer). A grey model's highlight band can meet the
+         * outline at the backdrop's brightness; the nearest ridge is then the band's edge,
+         * a few px in, and the outermost the outline. The contour of the larger area wins:
+         * on a plain backdrop nothing outside the object makes an edge, and the inner
+         * reading is the one that stopped at a band. The outer reading's long first-try
+         * bridges may bulge past their chords only as far as their dips lie inside them
+         * (coupe 536 with a contact shadow: its curve went 5 px out round the tail). Where
+         * the two polishes agree to half a pixel, the first stands alone. */
+        double *res0 = NULL, *resA = NULL, *polA = NULL; /* the snake's points; alt 0's result, its polish */
+        size_t nr0 = nr, nrA = 0, capA = 0, depA = 0, chrA = 0;
+        if (on_backdrop && (res0 = malloc(2 * nr * sizeof *res0)) != NULL)
+            memcpy(res0, res, 2 * nr * sizeof *res0);
+        for (int alt = 0; alt < (res0 ? 2 : 1); alt++) {
+            if (alt) {
+                double *r1 = malloc(2 * (nr0 + 8) * sizeof *r1);
+                if (!r1)
+                    break; /* alt 0's result stands */
+                resA = res, nrA = nr, capA = rcap, depA = out->departed, chrA = out->chroma_moved;
+                res = r1, nr = nr0, rcap = nr0 + 8;
+                memcpy(res, res0, 2 * nr0 * sizeof *res);
+            }
+            /* passes of shrinking reach: points can walk into a corner the snake rounded */
+            double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
+            for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
+                (alt ? mc_contour_polish_outer : mc_contour_polish_tensor)(T, res, nr, reach);
+            if (!alt && res0 && (polA = malloc(2 * nr * sizeof *polA)) != NULL)
+                memcpy(polA, res, 2 * nr * sizeof *polA);
+            if (alt) {
+                double md = 0;
+                for (size_t i = 0; polA && i < nr; i++)
+                    md = fmax(md, hypot(res[2 * i] - polA[2 * i], res[2 * i + 1] - polA[2 * i + 1]));
+                if (!polA || md < 0.5) { /* the same reading: alt 0's result stands */
+                    free(res);
+                    res = resA, nr = nrA, rcap = capA, resA = NULL;
+                    break;
                 }
-            nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep);
-            free(keep);
+            }
+            if (on_backdrop)
+                out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
+            if (pocket)
+                nr = snap_to_chroma(res, nr, snapy, rw);
+            nr = cut_loops(res, nr, 40);
+            nr = drop_excursions(res, nr);
+            if (pocket)
+                nr = drop_notches(res, nr, plines, npl, rx0, ry0, sx, sy);
+            if (fband.on)
+                nr = tyre_feet_arcs(&res, nr, &rcap, &fband, rx0, ry0, sx, sy, p.spacing_px);
+            /* small spikes go before the bridges too: a bridge's end on one tilts its curve out
+             * over the backdrop (sedan 817's hood with a contact shadow, on a bump 1.9 px out:
+             * 3.4 px); only clear ones (1.6-3 px, 12 points at most): a bigger or fainter
+             * "spike" there can be the outline itself between two dips of a band, that a
+             * bridge needs as its end (coupes 426 and 514) */
+            if (on_backdrop)
+                nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, NULL, 12, 1.6, 3.0);
+            {
+                /* no notch is bridged at the floor's strip: a tyre's foot meets it there */
+                unsigned char *keep = NULL;
+                if (fband.on && (keep = malloc(nr)))
+                    for (size_t i = 0; i < nr; i++) {
+                        double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
+                        keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
+                    }
+                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt ? 1.0 : 1.75);
+                free(keep);
+            }
+            if (on_backdrop) {
+                /* a bridge's curve can end up short of a faint step that the contour before it
+                 * was too far in to see (sedan 820's deck: 3.05 -> 1.86 px) */
+                out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
+                unsigned char *moved = calloc(nr ? nr : 1, 1); /* NULL: drop_spikes takes no bulge */
+                out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
+                nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
+                free(moved);
+            }
         }
-        if (on_backdrop) {
-            /* a bridge's curve can end up short of a faint step that the contour before it
-             * was too far in to see (sedan 820's deck: 3.05 -> 1.86 px) */
-            out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
-            unsigned char *moved = calloc(nr ? nr : 1, 1); /* NULL: drop_spikes takes no bulge */
-            out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
-            nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
-            free(moved);
+        free(res0);
+        free(polA);
+        if (resA) { /* both readings ran: the larger area wins, alt 0 on a tie */
+            double aA = 0, aB = 0;
+            for (size_t i = 0; i < nrA; i++) {
+                size_t j = (i + 1) % nrA;
+                aA += resA[2 * i] * resA[2 * j + 1] - resA[2 * j] * resA[2 * i + 1];
+            }
+            for (size_t i = 0; i < nr; i++) {
+                size_t j = (i + 1) % nr;
+                aB += res[2 * i] * res[2 * j + 1] - res[2 * j] * res[2 * i + 1];
+            }
+            if (fabs(aB) > fabs(aA)) {
+                free(resA);
+                out->outer_reading = 1;
+            } else {
+                free(res);
+                res = resA, nr = nrA, rcap = capA, out->departed = depA, out->chroma_moved = chrA;
+            }
         }
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;

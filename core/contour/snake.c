@@ -414,7 +414,7 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     return st;
 }
 
-static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t n, double reach)
+static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t n, double reach, int outer)
 {
     if ((!e && !t) || !xy || n < 5 || !(reach > 0))
         return MC_ERR_INVALID_ARG;
@@ -426,6 +426,14 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
     }
     const double step = 0.25;
     int ns = (int)(reach / step);
+    if (ns > 128) /* the profile's room */
+        ns = 128;
+    double area = 0; /* the polygon's orientation: which side of each point is out */
+    for (size_t i = 0; outer && i < n; i++) {
+        size_t j = (i + 1) % n;
+        area += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
+    }
+    const int osg = area > 0 ? 1 : -1;
     /* each point's profile on its own (the points in parallel; they only read xy) */
 #pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
@@ -439,7 +447,7 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
         double best = -1, mean = 0;
         int bk = 0;
         float prof[257];
-        for (int k = -ns; k <= ns && k + ns < 257; k++) {
+        for (int k = -ns; k <= ns; k++) {
             double px = xy[2 * i] + k * step * nx, py = xy[2 * i + 1] + k * step * ny;
             float s = e ? sample(e, px, py) : sample_across(t, px, py, (float)(nx * nx), (float)(ny * ny), (float)(2 * nx * ny));
             prof[k + ns] = s;
@@ -454,7 +462,29 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
             continue;
         /* the nearest strong ridge, not the strongest: a highlight band's edge a few
          * pixels inside must not win over a weaker outline right here */
-        for (int k = 0, found = 0; k < ns && !found; k++)
+        int found = 0;
+        if (outer && osg * ny < -0.5) /* facing up: the outermost ridge of 0.3 of the strongest */
+            for (int k = ns - 1; k >= 1 && !found; k--) {
+                int q = osg * k + ns;
+                if (q < 1 || q > 2 * ns - 1)
+                    continue;
+                if (prof[q] >= prof[q - 1] && prof[q] >= prof[q + 1] && prof[q] >= 0.3 * best) {
+                    /* the top of its hill: inwards until the profile falls below half of the
+                     * hill's highest so far (a bump on a peak's outer flank climbs to the peak) */
+                    int top = q;
+                    for (int r = q - osg; r >= 0 && r <= 2 * ns; r -= osg) {
+                        if (prof[r] > prof[top])
+                            top = r;
+                        else if (prof[r] < 0.5 * prof[top])
+                            break;
+                    }
+                    if (top < 1 || top > 2 * ns - 1)
+                        continue;
+                    bk = top - ns;
+                    found = 1;
+                }
+            }
+        for (int k = 0; k < ns && !found; k++)
             for (int sg = -1; sg <= 1 && !found; sg += 2) {
                 int q = sg * k + ns;
                 if (q < 1 || q > 2 * ns - 1)
@@ -517,13 +547,21 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
 
 mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach)
 {
-    return e ? polish(e, NULL, xy, n, reach) : MC_ERR_INVALID_ARG;
+    return e ? polish(e, NULL, xy, n, reach, 0) : MC_ERR_INVALID_ARG;
+}
+
+static int tensor_ok(const mc_plane t[3])
+{
+    return t && t[0].data && t[1].data && t[2].data && t[1].w == t[0].w && t[2].w == t[0].w && t[1].h == t[0].h &&
+           t[2].h == t[0].h && t[1].stride == t[0].stride && t[2].stride == t[0].stride;
 }
 
 mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach)
 {
-    if (!t || !t[0].data || !t[1].data || !t[2].data || t[1].w != t[0].w || t[2].w != t[0].w || t[1].h != t[0].h ||
-        t[2].h != t[0].h || t[1].stride != t[0].stride || t[2].stride != t[0].stride)
-        return MC_ERR_INVALID_ARG;
-    return polish(NULL, t, xy, n, reach);
+    return tensor_ok(t) ? polish(NULL, t, xy, n, reach, 0) : MC_ERR_INVALID_ARG;
+}
+
+mc_status mc_contour_polish_outer(const mc_plane t[3], double *xy, size_t n, double reach)
+{
+    return tensor_ok(t) ? polish(NULL, t, xy, n, reach, 1) : MC_ERR_INVALID_ARG;
 }

@@ -153,6 +153,14 @@ mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reac
  *  three planes share their size and stride. */
 mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach_px);
 
+/** mc_contour_polish_tensor, but where a point's outward normal faces up (within 60
+ *  degrees; y down, the polygon either way round) the outermost ridge of at least 0.3 of
+ *  the profile's strongest wins over the nearest, taken at the top of its hill (inwards
+ *  while the profile stays above half of its highest so far): on a studio frame the
+ *  outline above a highlight band is the outermost edge there, even where the band's
+ *  edge a few pixels in is stronger and nearer. */
+mc_status mc_contour_polish_outer(const mc_plane t[3], double *xy, size_t n, double reach_px);
+
 /* ---- the whole step: frame to contour ---- */
 
 /** Options of mc_contour_find; zero fields take the defaults in brackets. */
@@ -194,6 +202,8 @@ typedef struct mc_contour_result {
     size_t chroma_moved; /* points moved out onto a band's chroma edge (a grey top where a
                             highlight band meets the outline at the backdrop's brightness) */
     size_t slit_px;  /* working pixels of thin slits along a band filled into the mask */
+    int outer_reading; /* the contour of the outermost ridges on the top won (mc_contour_find: a
+                          highlight band's edge lay inside the outline there) */
     double ms_prepare, ms_gvf, ms_snake, ms_polish; /* wall-clock per stage */
     int debug_w, debug_h;  /* with keep_debug: working-resolution planes, owned */
     float *debug_edge, *debug_u, *debug_v, *debug_mask;

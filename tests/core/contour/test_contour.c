@@ -120,7 +120,7 @@ static void specular_band(void **state)
  * the floor asserted; returns the max, and *slit, *departed and *chroma (may be NULL) get
  * the contour's counts */
 static double scored_case(int style, int colour, unsigned seed, int contact, size_t *slit, size_t *departed,
-                          size_t *chroma)
+                          size_t *chroma, int *outer)
 {
     studio p = {1280, 720, style, colour, seed, 1, 1, 90, 0.008, 0.7, 0, 0, contact};
     studio_frame f;
@@ -131,9 +131,9 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
     assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
     studio_score sc = studio_compare(&f, r.xy, r.count);
     print_message("%-9s %-4s seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out, %zu onto a "
-                  "band's chroma\n",
+                  "band's chroma%s\n",
                   style_name[style], colour_name[colour], seed, contact ? " with a contact shadow" : "", sc.mean, sc.p95,
-                  sc.max, r.slit_px, r.departed, r.chroma_moved);
+                  sc.max, r.slit_px, r.departed, r.chroma_moved, r.outer_reading ? ", the outer reading" : "");
     assert_int_equal(crossings(r.xy, r.count), 0);
     assert_true(sc.mean < 0.5);
     assert_true(sc.p95 < 1.0);
@@ -144,6 +144,8 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
         *departed = r.departed;
     if (chroma)
         *chroma = r.chroma_moved;
+    if (outer)
+        *outer = r.outer_reading;
     mc_contour_result_free(&r);
     studio_free(&f);
     return sc.max;
@@ -151,7 +153,7 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
 
 static double contact_frame(int style, int colour, unsigned seed)
 {
-    return scored_case(style, colour, seed, 1, NULL, NULL, NULL);
+    return scored_case(style, colour, seed, 1, NULL, NULL, NULL, NULL);
 }
 
 static void contact_shadow(void **state)
@@ -223,7 +225,7 @@ static void band_slit(void **state)
     static const unsigned seeds[][2] = {{338, 0}, {338, 1}, {339, 0}, {339, 1}, {720, 1}};
     for (size_t k = 0; k < sizeof seeds / sizeof seeds[0]; k++) {
         size_t slit;
-        scored_case(2, 1, seeds[k][0], (int)seeds[k][1], &slit, NULL, NULL);
+        scored_case(2, 1, seeds[k][0], (int)seeds[k][1], &slit, NULL, NULL, NULL);
         assert_true(slit > 0);
     }
 }
@@ -237,22 +239,28 @@ static void thin_sliver(void **state)
     (void)state;
     for (int style = 0; style < 4; style += 3) {
         size_t departed;
-        scored_case(style, 1, 306, 1, NULL, &departed, NULL);
+        scored_case(style, 1, 306, 1, NULL, &departed, NULL, NULL);
         assert_true(departed > 0);
     }
 }
 
+enum { WANT_CHROMA = 1, WANT_OUTER = 2 };
+
 /* the grey frames cases[k] = {style, seed, contact} through scored_case (floor asserted
- * on each); with chroma, each must also have had points moved onto a band's chroma.
- * Prints the worst max under name. */
-static void grey_cases(const char *name, const int (*cases)[3], int n, int chroma)
+ * on each); with WANT_CHROMA in want, each must also have had points moved onto a band's
+ * chroma; with WANT_OUTER, the outer reading must have won. Prints the worst max under
+ * name. */
+static void grey_cases(const char *name, const int (*cases)[3], int n, int want)
 {
     double worst = 0;
     for (int k = 0; k < n; k++) {
         size_t moved = 0;
-        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, &moved));
-        if (chroma)
+        int outer = 0;
+        worst = fmax(worst, scored_case(cases[k][0], 1, (unsigned)cases[k][1], cases[k][2], NULL, NULL, &moved, &outer));
+        if (want & WANT_CHROMA)
             assert_true(moved > 0);
+        if (want & WANT_OUTER)
+            assert_true(outer);
     }
     print_message("%s: %d frames, worst max %.2f px\n", name, n, worst);
 }
@@ -314,7 +322,7 @@ static void chroma_band_reach(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 527, 1}, {3, 530, 0}};
-    grey_cases("chroma band reach", cases, (int)(sizeof cases / sizeof cases[0]), 1);
+    grey_cases("chroma band reach", cases, (int)(sizeof cases / sizeof cases[0]), WANT_CHROMA);
 }
 
 /* Grey frames whose contour went out over the backdrop: a spike or a mesa of a few
@@ -350,6 +358,19 @@ static void bridge_ends(void **state)
     static const int cases[][3] = {{0, 817, 1}, {0, 816, 1}, {3, 818, 0}, {3, 818, 1}, {3, 837, 1}, {0, 633, 1},
                                    {3, 705, 0}, {0, 820, 0}, {3, 426, 1}, {3, 514, 1}, {3, 503, 0}};
     grey_cases("bridge ends", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
+/* Grey bodies whose highlight band's edge, a few px inside, is nearer the snake and
+ * stronger than the faint outline above it, so the nearest-ridge polish took the band's
+ * edge (sedan 633's deck, 10.78 px before; SUV 933 5.12; coupes 938 5.21, 1013 with a
+ * contact shadow 5.46, 1016 with one 4.48, 709 with one 4.81, 439 with one 3.05): the
+ * contour of the outermost ridges on the top has the larger area and wins. */
+static void outer_reading(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 633, 0},  {2, 933, 0},  {3, 938, 0}, {3, 1013, 1},
+                                   {3, 1016, 1}, {3, 709, 1}, {3, 439, 1}};
+    grey_cases("the outer reading", cases, (int)(sizeof cases / sizeof cases[0]), WANT_OUTER);
 }
 
 static void clean_frames_meet_the_floor(void **state)
@@ -560,6 +581,7 @@ int main(void)
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
         cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
-        cmocka_unit_test(bridge_ends),                 cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
+        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
