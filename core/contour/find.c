@@ -2746,16 +2746,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         free(res0);
         free(polA);
         if (resA) { /* both readings ran: the larger area wins, alt 0 on a tie */
-            double aA = 0, aB = 0;
-            for (size_t i = 0; i < nrA; i++) {
-                size_t j = (i + 1) % nrA;
-                aA += resA[2 * i] * resA[2 * j + 1] - resA[2 * j] * resA[2 * i + 1];
-            }
-            for (size_t i = 0; i < nr; i++) {
-                size_t j = (i + 1) % nr;
-                aB += res[2 * i] * res[2 * j + 1] - res[2 * j] * res[2 * i + 1];
-            }
-            if (fabs(aB) > fabs(aA)) {
+            if (fabs(mc__polygon_area(res, nr)) > fabs(mc__polygon_area(resA, nrA))) {
                 free(resA);
                 out->outer_reading = 1;
             } else {

@@ -428,12 +428,7 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
     int ns = (int)(reach / step);
     if (ns > 128) /* the profile's room */
         ns = 128;
-    double area = 0; /* the polygon's orientation: which side of each point is out */
-    for (size_t i = 0; outer && i < n; i++) {
-        size_t j = (i + 1) % n;
-        area += xy[2 * i] * xy[2 * j + 1] - xy[2 * j] * xy[2 * i + 1];
-    }
-    const int osg = area > 0 ? 1 : -1;
+    const int osg = outer && mc__polygon_area(xy, n) > 0 ? 1 : -1; /* which side of each point is out */
     /* each point's profile on its own (the points in parallel; they only read xy) */
 #pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
