@@ -373,6 +373,53 @@ static void outer_reading(void **state)
     grey_cases("the outer reading", cases, (int)(sizeof cases / sizeof cases[0]), WANT_OUTER);
 }
 
+/* The two polishes on a made-up structure tensor: across a horizontal top, a faint
+ * outline at y = 50 (0.4) above a band's edge at y = 54 (1.0), the contour's top at
+ * y = 53. The nearest-ridge polish goes to the band's edge, the outer one to the
+ * outline; the sides and the bottom, with no ridge, stay. Bad arguments are refused. */
+static void polish_outer_ridge(void **state)
+{
+    (void)state;
+    enum { W = 100, H = 100 };
+    float *buf = calloc(3 * (size_t)W * H, sizeof *buf);
+    assert_non_null(buf);
+    mc_plane T[3];
+    for (int k = 0; k < 3; k++)
+        T[k] = (mc_plane){W, H, W, buf + (size_t)k * W * H};
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) /* Tyy: the strength across a horizontal edge */
+            T[1].data[(size_t)y * W + x] =
+                (float)(0.4 * exp(-(y - 50.0) * (y - 50.0) / 0.98) + 1.0 * exp(-(y - 54.0) * (y - 54.0) / 0.98));
+    /* a rectangle x 20..80, y 53..90, clockwise on the screen, a point a pixel */
+    double xy[2 * 200];
+    size_t n = 0;
+    for (int x = 20; x < 80; x++) xy[2 * n] = x, xy[2 * n + 1] = 53, n++;
+    for (int y = 53; y < 90; y++) xy[2 * n] = 80, xy[2 * n + 1] = y, n++;
+    for (int x = 80; x > 20; x--) xy[2 * n] = x, xy[2 * n + 1] = 90, n++;
+    for (int y = 90; y > 53; y--) xy[2 * n] = 20, xy[2 * n + 1] = y, n++;
+    double a[2 * 200], b[2 * 200];
+    memcpy(a, xy, sizeof a);
+    memcpy(b, xy, sizeof b);
+    assert_int_equal(mc_contour_polish_tensor(T, a, n, 6.0), MC_OK);
+    assert_int_equal(mc_contour_polish_outer(T, b, n, 6.0), MC_OK);
+    for (size_t i = 5; i < 55; i++) { /* the top, away from its corners */
+        assert_true(fabs(a[2 * i + 1] - 54.0) < 0.1);
+        assert_true(fabs(b[2 * i + 1] - 50.0) < 0.1);
+        assert_true(fabs(a[2 * i] - xy[2 * i]) < 1e-9 && fabs(b[2 * i] - xy[2 * i]) < 1e-9);
+    }
+    for (size_t i = 66; i < 150; i++) { /* the right side and the bottom */
+        assert_true(fabs(b[2 * i] - xy[2 * i]) < 1e-9 && fabs(b[2 * i + 1] - xy[2 * i + 1]) < 1e-9);
+        assert_true(fabs(a[2 * i] - xy[2 * i]) < 1e-9 && fabs(a[2 * i + 1] - xy[2 * i + 1]) < 1e-9);
+    }
+    mc_plane bad[3] = {T[0], T[1], T[2]};
+    bad[2].w = W - 1;
+    assert_int_equal(mc_contour_polish_outer(bad, b, n, 6.0), MC_ERR_INVALID_ARG);
+    assert_int_equal(mc_contour_polish_outer(NULL, b, n, 6.0), MC_ERR_INVALID_ARG);
+    assert_int_equal(mc_contour_polish_outer(T, b, 4, 6.0), MC_ERR_INVALID_ARG);
+    assert_int_equal(mc_contour_polish_outer(T, b, n, NAN), MC_ERR_INVALID_ARG);
+    free(buf);
+}
+
 static void clean_frames_meet_the_floor(void **state)
 {
     (void)state;
@@ -582,6 +629,6 @@ int main(void)
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
         cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
         cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
-        cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(polish_outer_ridge),          cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
