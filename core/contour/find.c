@@ -1838,8 +1838,9 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * only a dip entered by a drop (its depth changes by 2.5 px or more over two points:
  * coupe 408's notch at its tail). The dip's
  * points give way to the curve's, about spacing apart. Points marked in keep (may be
- * NULL) are never bridged. long_bulge takes the place of 1.75 for a dip longer than
- * 24 px on the first try (the outermost-ridge contour's: 1.0, see mc_contour_find).
+ * NULL) are never bridged. With strict_long, a dip longer than 24 px on the first try
+ * may bulge only 1.0 times as far as it lies inside (the outermost-ridge reading's, see
+ * mc_contour_find).
  * A dip on the top that finds no bridge so gets three more tries, for a band lying along
  * a sloping deck: there the contour drops to the band's edge, runs along it and meets
  * the outline again 30-60 px on, and the flanks are rough where the edge is faint.
@@ -1864,7 +1865,7 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * gradual run stay.
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
-                             double long_bulge)
+                             int strict_long)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(80 / spacing + 0.5),
               SG = (int)(64 / spacing + 0.5);
@@ -2018,7 +2019,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         double bulge = 0;
                         for (int s = 0; s <= M; s++)
                             bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
-                        if (bulge > fmax(1.5, (!stage && j - i > S ? long_bulge : 1.75) * in))
+                        if (bulge > fmax(1.5, (strict_long && !stage && j - i > S ? 1.0 : 1.75) * in))
                             continue;
                     }
                     if (j - i > SG && in < 6.0) /* past 64 px, only a deep dip */
@@ -2730,7 +2731,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                         double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
                         keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
                     }
-                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt ? 1.0 : 1.75);
+                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt);
                 free(keep);
             }
             if (on_backdrop) {

@@ -118,7 +118,7 @@ static void specular_band(void **state)
  * (seeds 400-411 and 420-443), and on a grey coupe's notch at its band's end. */
 /* one frame with shadow and band (and a contact shadow if asked), scored and printed,
  * the floor asserted; returns the max, and *slit, *departed and *chroma (may be NULL) get
- * the contour's counts */
+ * the contour's counts, *outer (may be NULL) whether the outer reading won */
 static double scored_case(int style, int colour, unsigned seed, int contact, size_t *slit, size_t *departed,
                           size_t *chroma, int *outer)
 {
