@@ -1841,6 +1841,16 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * NULL) are never bridged. With strict_long, a dip longer than 24 px on the first try
  * may bulge only 1.0 times as far as it lies inside (the outermost-ridge reading's, see
  * mc_contour_find).
+ * With decks (a studio frame's contour, not a cut-out's alpha), on the top the first
+ * try may also reach 64 px (its marks still grouped over 40): a band across a sedan's
+ * deck at the backdrop's brightness meets the outline where the deck rounds into the
+ * tail, and the contour runs along the band's edge until it gets there. Such a far
+ * bridge wants the dip entered by a drop (2.5 px over two points), 4 px or more inside
+ * its chord, and a curve that bulges past the chord less than 0.85 times as far (a
+ * deck's rough but gradual outline, a windscreen's gentle concavity and a curve from a
+ * flat floor into a tail corner went 3-4 px out); it wins over a shorter one, whose end
+ * lies on the band's edge still (sedan 530's deck: 6.9 px), and the long-reach tries
+ * below still run after it.
  * A dip on the top that finds no bridge so gets three more tries, for a band lying along
  * a sloping deck: there the contour drops to the band's edge, runs along it and meets
  * the outline again 30-60 px on, and the flanks are rough where the edge is faint.
@@ -1848,8 +1858,8 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * not). First, with the same reach, a flank may instead be straight as a line fitted
  * to its 9 points is, to 1.2 px, the two lines within 11 degrees of each other (the
  * curve then takes their directions). Then the dip (its marks grouped over 64 px) may
- * reach 80 px if the flanks keep within 11 degrees of each other: a long dip is bridged
- * along one deck, never round a corner. Failing that, the same reach may start up to 16
+ * reach 80 px (96 with decks) if the flanks keep within 11 degrees of each other: a
+ * long dip is bridged along one deck, never round a corner. Failing that, the same reach may start up to 16
  * points before the dip (the drop to the band's edge can be long and rounded). A dip
  * longer than 64 px must lie 6 px or more inside its chord, and its points may then lie
  * outside the curve by a tenth of its depth (a 10 px dip's rough end): a band along a
@@ -1862,13 +1872,23 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * between its ends, not only inside the curve (a coupe's concave rear window, 631 with
  * a contact shadow: a late start's curve from the flat roof went 3 px out over the
  * backdrop); a shallow dip, a wall's seam that meets a rounded nose, and a rough but
- * gradual run stay.
+ * gradual run stay. With decks, of a far first try's bridges, the top's first-try
+ * bridges over a dip 4.5 px or more inside its chord, and those of the long reach (not
+ * from further back) entered by a 2.5 px drop, the one whose chord the dip lies deepest
+ * inside wins, not the shortest: its end is the outline's own, where the chord from the
+ * deck touches it (sedan 607's deck: the shortest ended 5.5 px inside, on the band's
+ * edge; sedan 437's tail corner with a contact shadow, 4.1 px; without the drop, a
+ * windscreen's concave foot took the most outward chord, 2.2 -> 3.4 px; from further
+ * back, the start on a bump before a gentle concavity, sedan 939 1.7 -> 3.4 px, and a
+ * 4 px dip's, coupe 734 2.2 -> 3.1). A bridge so chosen beats any other. A
+ * cut-out's alpha has no band at the backdrop's brightness, and there the most outward
+ * chord went over a roof's fin from the roof on both sides (the Defender's photograph).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
-                             int strict_long)
+                             int strict_long, int decks)
 {
-    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5), SL = (int)(80 / spacing + 0.5),
-              SG = (int)(64 / spacing + 0.5);
+    const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5),
+              SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5);
     const int E = 5, EL = 16, M = 32, FK = 8;
     const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
@@ -1931,14 +1951,15 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         long g0 = k, g1 = k, g1s = k;
         double best = 0;
         long bi = -1, bj = -1;
+        int bin = 0, bfar = 0; /* bi, bj: chosen by their depth inside the chord; a far first try's */
         double bT[4] = {0, 0, 0, 0};
         /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top);
          * 3: the long reach from further back (the top) */
-        for (int stage = 0; stage < (top2 ? 4 : 1) && bi < 0; stage++) {
+        for (int stage = 0; stage < (top2 ? 4 : 1) && (bi < 0 || bfar); stage++) {
             const int top = stage ? 1 : top0;
-            const int Sg = stage >= 2 ? SL : top ? ST : S;
+            const int Sg = stage >= 2 ? SL : top ? (stage || !decks ? ST : SG) : S;
             const double flat = top ? 0.9 : 0.6;
-            const int Sd = stage >= 2 ? SG : Sg; /* the marks that make one dip: the long reach's 64 px */
+            const int Sd = stage >= 2 ? SG : top ? ST : S; /* the marks that make one dip: the long reach's 64 px */
             g1 = k;
             for (long q = k + 1; q < (long)n - R && q - g1 <= Sd / 2 && q - g0 <= Sd; q++)
                 if (dent[q] == 1)
@@ -2014,22 +2035,33 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     double in = -1e30;
                     for (long q = i + 1; q < j; q++)
                         in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
-                    if (depth >= 1.5 && steep < 2.5) {
-                        /* a corner rounder than the flanks' curve is no notch */
-                        double bulge = 0;
-                        for (int s = 0; s <= M; s++)
-                            bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
-                        if (bulge > fmax(1.5, (strict_long && !stage && j - i > S ? 1.0 : 1.75) * in))
-                            continue;
-                    }
+                    double bulge = 0; /* how far the curve goes out past the chord */
+                    for (int s = 0; s <= M; s++)
+                        bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
+                    /* a corner rounder than the flanks' curve is no notch */
+                    if (depth >= 1.5 && steep < 2.5 &&
+                        bulge > fmax(1.5, (strict_long && !stage && j - i > S ? 1.0 : 1.75) * in))
+                        continue;
+                    const int far = decks && !stage && top && j - i > ST; /* the first try's reach past 40 px */
+                    if (far && (in < 4.0 || steep < 2.5 || bulge > fmax(1.5, 0.85 * in)))
+                        continue;
                     if (j - i > SG && in < 6.0) /* past 64 px, only a deep dip */
                         continue;
                     const double out_max = j - i > SG ? fmax(0.5, 0.1 * depth) : 0.5; /* its rough end */
                     if (stage && in < 3.0) /* a deck's dip sags inside its chord, not only the curve */
                         continue;
+                    /* the shortest bridge, or where the dip runs along a deck (a far first try,
+                     * one on the top 4.5 px inside its chord, the long reach entered by a drop)
+                     * the one whose chord it lies deepest inside: its end is where the outline
+                     * comes out of the band, not on the band's edge */
+                    const int by_in =
+                        decks && (far || (!stage && top && in >= 4.5) || (stage == 2 && steep >= 2.5));
                     if (outside <= out_max && depth >= (stage ? 3.0 : 1.5) &&
-                        (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
-                        best = depth;
+                        (by_in ? !bin || in > best
+                               : !bin && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best)))) {
+                        best = by_in ? in : depth;
+                        bin = by_in;
+                        bfar = far;
                         bi = i;
                         bj = j;
                         bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
@@ -2731,7 +2763,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                         double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
                         keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
                     }
-                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt);
+                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt, on_backdrop);
                 free(keep);
             }
             if (on_backdrop) {

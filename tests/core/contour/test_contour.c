@@ -289,6 +289,27 @@ static void top_dips(void **state)
     grey_cases("dips on the top", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
+/* Sedan decks where a band at the backdrop's brightness meets the outline as the deck
+ * rounds into the tail, the contour along the band's edge for 40-80 px, and the
+ * shortest bridge ended on that edge still: a far first try (530 6.89 -> 1.60 px, with
+ * a contact shadow 3.51 -> 1.52; 721 4.07 -> 1.96, 5.35 -> 1.90) and the long reach's
+ * deepest chord (607 5.46 -> 1.52, 3.59 -> 2.28; 809 with one 3.24 -> 2.12) bridge them
+ * to where the outline comes out; so does the deepest chord over a short deep notch at
+ * a tail corner (sedan 437 with a contact shadow 4.06 -> 2.38, coupe 1013 5.35 ->
+ * 1.18). With the frames where a far or most outward chord went out over a gradual
+ * deck, a windscreen's concave foot or a shallower dip while the tries were looser
+ * (sedans 310 with a contact shadow, 420 and 539 with one, SUVs 307 with one and 407,
+ * coupes 424 and 734: 3.1-3.4 px). */
+static void deck_ends(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 530, 0}, {0, 530, 1}, {0, 721, 0}, {0, 721, 1}, {0, 607, 0},
+                                   {0, 607, 1}, {0, 809, 1}, {0, 437, 1}, {3, 1013, 0}, {0, 310, 1},
+                                   {0, 420, 0}, {0, 539, 1}, {2, 307, 1}, {2, 407, 0}, {3, 424, 0},
+                                   {3, 734, 0}};
+    grey_cases("deck ends", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 /* where the polish follows a band's edge into a grey body and jumps back out: 12 or more
  * points inside the chord over the jumps, on the tails of two coupes (511 and 412), both
  * with a contact shadow (10.1 and 8.0 px before they were dropped) */
@@ -626,9 +647,10 @@ int main(void)
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
-        cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
-        cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
-        cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
-        cmocka_unit_test(polish_outer_ridge),          cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(deck_ends),                   cmocka_unit_test(band_excursions),
+        cmocka_unit_test(chroma_snap_runs),            cmocka_unit_test(chroma_band_reach),
+        cmocka_unit_test(spikes_and_corners),          cmocka_unit_test(bridge_ends),
+        cmocka_unit_test(outer_reading),               cmocka_unit_test(polish_outer_ridge),
+        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
