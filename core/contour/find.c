@@ -1956,6 +1956,8 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top);
          * 3: the long reach from further back (the top) */
         for (int stage = 0; stage < (top2 ? 4 : 1) && (bi < 0 || bfar); stage++) {
+            if (bfar && stage != 2) /* after a far first try only the long reach's deepest chord can win */
+                continue;
             const int top = stage ? 1 : top0;
             const int Sg = stage >= 2 ? SL : top ? (stage || !decks ? ST : SG) : S;
             const double flat = top ? 0.9 : 0.6;
