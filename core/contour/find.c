@@ -1340,6 +1340,116 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
     return cnt;
 }
 
+/* After the bridges: where a bridge's curve passes out over the backdrop from points
+ * that lay on the outline's own sharp step, those points were the outline (coupe 1016's
+ * tail under a long reach's chord from the roof: 3.7 px out over a visible edge). On the
+ * frame ch (ox, oy: xy's origin in it), each point on the upper half of the outline
+ * whose outward normal points up (as in reach_outer_step) and that lies 1.25 px or more
+ * from the contour before the bridges (pre, npre points, the same sense: a bridge made
+ * it) gets a luminance profile along that normal, 14 px in to 4 px out in half-pixel
+ * steps, each sample averaged over 7 px along the contour; the backdrop's level and
+ * noise are the samples' from 2 to 4 px out. Where the profile keeps to the backdrop's
+ * level (within 4x its noise and 3/255) from the point to a foot 1 to 6 px in, past
+ * which it leaves that level (the foot's sample and the two after it), and the step is
+ * sharp (its steepest 1 px in the 3 px past the foot rises 0.24 or more of the rise to
+ * 6 px past it, which is 20/255 or more: a band's falloff into the body's shading is
+ * gradual; coupe 1016's visible tail 0.24-0.39, a hidden deck's falloff 0.11-0.19), the
+ * half-level crossing of its first 2 px is the edge. The point moves there if a point
+ * before the bridges lay within 1 px of it. The moves go through apply_moves. Returns
+ * the points moved. */
+static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t npre, const mc_plane *ch, int nc,
+                              double ox, double oy)
+{
+    if (n < 8 || npre < 8)
+        return 0;
+    double *off = calloc(2 * n, sizeof *off);
+    if (!off)
+        return 0;
+    const double orient = orientation(xy, n), ymid = y_middle(xy, n), step = 0.5;
+    enum { K0 = -28, K1 = 8, KB = 4, NK = K1 - K0 + 1, W = 48 }; /* samples at step * k: -14 to 4 px; the backdrop from KB on */
+    const float SHARP = 0.24f;
+    size_t pj = 0; /* the point before the bridges nearest the current one, followed along */
+    double db = INFINITY; /* squared distances */
+    for (size_t j = 0; j < npre; j++) {
+        double dx = pre[2 * j] - xy[0], dy = pre[2 * j + 1] - xy[1];
+        if (dx * dx + dy * dy < db) {
+            db = dx * dx + dy * dy;
+            pj = j;
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        const double x = xy[2 * i], y = xy[2 * i + 1];
+        const size_t pn = (pj + 1) % npre;
+        if (pre[2 * pn] == x && pre[2 * pn + 1] == y) { /* a point the bridges kept, as most are */
+            pj = pn;
+            continue;
+        }
+        if (pre[2 * pj] == x && pre[2 * pj + 1] == y)
+            continue;
+        size_t nb = pj;
+        db = INFINITY;
+        for (long t = -W; t <= W; t++) {
+            size_t j = (size_t)(((long)pj + t) % (long)npre + (long)npre) % npre;
+            double dx = pre[2 * j] - x, dy = pre[2 * j + 1] - y;
+            if (dx * dx + dy * dy < db) {
+                db = dx * dx + dy * dy;
+                nb = j;
+            }
+        }
+        pj = nb;
+        double tx, ty, nx, ny;
+        if (db < 1.25 * 1.25 || !top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
+            continue;
+        float pr[NK], lb = 0, noise = 0;
+        for (int k = 0; k < NK; k++)
+            pr[k] = luma_across(ch, nc, x + ox, y + oy, nx, ny, tx, ty, (k + K0) * step);
+        for (int k = KB - K0; k < NK; k++)
+            lb += pr[k] / (K1 - KB + 1);
+        for (int k = KB - K0; k < NK; k++)
+            noise += (pr[k] - lb) * (pr[k] - lb);
+        noise = sqrtf(noise / (K1 - KB + 1));
+        const float T = fmaxf(4 * noise, 3.0f / 255);
+        int foot = -1; /* the first sample inwards past T, with the next two */
+        for (int k = -K0; k >= 2; k--)
+            if (fabsf(pr[k] - lb) > T && fabsf(pr[k - 1] - lb) > T && fabsf(pr[k - 2] - lb) > T) {
+                foot = k;
+                break;
+            }
+        if (foot < 0 || (foot + K0) * step > -1.0 || (foot + K0) * step < -6.0)
+            continue;
+        const float sg = pr[foot - 2] > lb ? 1.0f : -1.0f, rise = sg * (pr[foot - 12] - lb);
+        float steep = 0;
+        for (int k = foot + 1; k >= foot - 4; k--)
+            steep = fmaxf(steep, sg * (pr[k - 2] - pr[k]));
+        if (rise < 20.0f / 255 || steep < SHARP * rise)
+            continue;
+        const float half = lb + 0.5f * (pr[foot - 4] - lb);
+        int q = -1;
+        for (int k = foot + 1; k > foot - 4; k--)
+            if (sg * (pr[k] - half) <= 0 && sg * (pr[k - 1] - half) > 0) {
+                q = k;
+                break;
+            }
+        if (q < 0)
+            continue;
+        const double e = step * (q + K0 - (half - pr[q]) / (pr[q - 1] - pr[q]));
+        const double ex = x + e * nx, ey = y + e * ny;
+        int near = 0;
+        for (long t = -W; t <= W && !near; t++) {
+            size_t j = (size_t)(((long)pj + t) % (long)npre + (long)npre) % npre;
+            double dx = pre[2 * j] - ex, dy = pre[2 * j + 1] - ey;
+            near = dx * dx + dy * dy <= 1.0;
+        }
+        if (!near)
+            continue;
+        off[2 * i] = e * nx;
+        off[2 * i + 1] = e * ny;
+    }
+    size_t cnt = apply_moves(xy, n, off, NULL);
+    free(off);
+    return cnt;
+}
+
 /* The chroma (each channel less the channels' mean) and the luminance (that mean) at
  * (x, y) + s (nx, ny) of the frame ch, averaged over 7 px along (tx, ty) */
 static void chroma_across(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double tx, double ty,
@@ -1823,6 +1933,15 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
     return r;
 }
 
+/* a candidate for the deepest chord at a dip: its ends, how deep the dip lies inside
+ * it, whether a far first try's, and its end tangents */
+typedef struct {
+    long i, j;
+    double in;
+    int far;
+    double T[4];
+} deep_chord;
+
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
  * brightness there is no edge for a few pixels, and the contour dips in to the band's
  * edge and comes back out. Such a dip is short (at most 24 px of points; 40 on the
@@ -1880,7 +1999,10 @@ static double flank_line(const double *P, long a, long b, double *dx, double *dy
  * edge; sedan 437's tail corner with a contact shadow, 4.1 px; without the drop, a
  * windscreen's concave foot took the most outward chord, 2.2 -> 3.4 px; from further
  * back, the start on a bump before a gentle concavity, sedan 939 1.7 -> 3.4 px, and a
- * 4 px dip's, coupe 734 2.2 -> 3.1). A bridge so chosen beats any other. A
+ * 4 px dip's, coupe 734 2.2 -> 3.1); of those within 0.15 px of the deepest from its
+ * start, the shortest, if 4 points or more shorter (past the touch the depth creeps up
+ * by noise along a straight deck into the tail's corner). A bridge so chosen beats any
+ * other. A
  * cut-out's alpha has no band at the backdrop's brightness, and there the most outward
  * chord went over a roof's fin from the roof on both sides (the Defender's photograph).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
@@ -1897,8 +2019,11 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
     const double sg = orientation(xy, n), ymid = y_middle(xy, n);
     unsigned char *dent = malloc(n);
     double *rot = malloc(2 * n * sizeof *rot), *out = malloc(2 * (n + 64) * sizeof *out);
-    if (!dent || !rot || !out) {
-        free(dent); free(rot); free(out);
+    /* the deepest chords' candidates at one dip: (3 E + EL) starts, SL + 1 ends each */
+    const size_t ccap = (size_t)(3 * E + EL + 3) * (size_t)(SL + 2);
+    deep_chord *cand = malloc(ccap * sizeof *cand);
+    if (!dent || !rot || !out || !cand) {
+        free(dent); free(rot); free(out); free(cand);
         return n;
     }
 #define PX(k) xy[2 * (((k) % (long)n + (long)n) % (long)n)]
@@ -1917,7 +2042,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
             r = (k - R) % (long)n;
     }
     if (r < 0) {
-        free(dent); free(rot); free(out);
+        free(dent); free(rot); free(out); free(cand);
         return n;
     }
     for (long k = 0; k < (long)n; k++) {
@@ -1953,6 +2078,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         long bi = -1, bj = -1;
         int bin = 0, bfar = 0; /* bi, bj: chosen by their depth inside the chord; a far first try's */
         double bT[4] = {0, 0, 0, 0};
+        size_t nc = 0;
         /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top);
          * 3: the long reach from further back (the top) */
         for (int stage = 0; stage < (top2 ? 4 : 1) && (bi < 0 || bfar); stage++) {
@@ -2058,17 +2184,44 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                      * comes out of the band, not on the band's edge */
                     const int by_in =
                         decks && (far || (!stage && top && in >= 4.5) || (stage == 2 && steep >= 2.5));
-                    if (outside <= out_max && depth >= (stage ? 3.0 : 1.5) &&
-                        (by_in ? !bin || in > best
-                               : !bin && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best)))) {
-                        best = by_in ? in : depth;
-                        bin = by_in;
-                        bfar = far;
+                    if (!(outside <= out_max && depth >= (stage ? 3.0 : 1.5)))
+                        continue;
+                    if (by_in) {
+                        if (nc < ccap)
+                            cand[nc++] = (deep_chord){i, j, in, far, {L * bx, L * by, L * fx, L * fy}};
+                    } else if (!bin && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
+                        best = depth;
                         bi = i;
                         bj = j;
                         bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
                     }
                 }
+            if (nc) {
+                /* the deepest chord (the first found on a tie); then, from its start, the
+                 * shortest within 0.15 px of its depth if 4 points or more shorter: past
+                 * where the chord touches the outline the depth creeps up by noise, and
+                 * a straight deck's end slid into the tail's corner, its curve 3-4 px out
+                 * (sedan 517 with a contact shadow 3.27 -> 2.46 px, coupe 721 with one
+                 * 3.52 -> 1.38) */
+                const double tol = 0.15;
+                const long gap = 4;
+                size_t w = 0;
+                for (size_t c = 1; c < nc; c++)
+                    if (cand[c].in > cand[w].in)
+                        w = c;
+                bfar = cand[w].far; /* a far first try's: the long reach may go deeper */
+                size_t v = w;
+                for (size_t c = 0; c < nc; c++)
+                    if (cand[c].i == cand[w].i && cand[c].in >= cand[w].in - tol && cand[c].j <= cand[w].j - gap &&
+                        cand[c].j < cand[v].j)
+                        v = c;
+                w = v;
+                bin = 1;
+                bi = cand[w].i;
+                bj = cand[w].j;
+                best = cand[w].in;
+                memcpy(bT, cand[w].T, sizeof bT);
+            }
         }
         if (bi < 0) { /* no notch here: on past the group, as the first stage saw it */
             g1 = g1s;
@@ -2101,6 +2254,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
     }
     free(dent);
     free(rot);
+    free(cand);
     if (!bridged || m + 2 >= ocap) { /* none, or out of room: the contour as it was */
         free(out);
         return n;
@@ -2765,8 +2919,18 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                         double wx = (res[2 * i] + rx0 + 0.5) / sx - 0.5, wy = (res[2 * i + 1] + ry0 + 0.5) / sy - 0.5;
                         keep[i] = wy >= fband.y0 - 4 && wy <= fband.y1 + 4 && wx >= fband.x0 - 4 && wx <= fband.x1 + 4;
                     }
+                /* a bridge's curve may go out over the backdrop from points that lay on the
+                 * outline's own sharp step (a long reach from a hidden deck over a visible
+                 * tail): those go back onto the step */
+                double *pre = on_backdrop ? malloc(2 * nr * sizeof *pre) : NULL; /* the contour before the bridges */
+                const size_t npre = nr;
+                if (pre)
+                    memcpy(pre, res, 2 * nr * sizeof *pre);
                 nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt, on_backdrop);
                 free(keep);
+                if (pre)
+                    retreat_to_step(res, nr, pre, npre, ch, nc, rx0, ry0);
+                free(pre);
             }
             if (on_backdrop) {
                 /* a bridge's curve can end up short of a faint step that the contour before it

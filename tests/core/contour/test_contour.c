@@ -310,6 +310,19 @@ static void deck_ends(void **state)
     grey_cases("deck ends", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
+/* Bridges that went out over the backdrop: a long reach from a hidden deck over a tail
+ * whose outline is a visible sharp step (coupe 1016 3.74 -> 1.86 px, SUV 638 with a
+ * contact shadow 4.01 -> 1.95, coupe 721 3.89 -> 1.37: the curve's points go back onto
+ * the step that the contour before the bridge lay on), and a deepest chord that slid
+ * along a straight deck into the tail's corner (sedan 517 with a contact shadow 3.27 ->
+ * 2.46, coupe 721 with one 3.52 -> 1.38: the shortest within 0.15 px of its depth). */
+static void bridges_off_backdrop(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1}, {3, 721, 0}, {3, 721, 1}, {0, 517, 1}, {3, 600, 0}};
+    grey_cases("bridges off the backdrop", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 /* where the polish follows a band's edge into a grey body and jumps back out: 12 or more
  * points inside the chord over the jumps, on the tails of two coupes (511 and 412), both
  * with a contact shadow (10.1 and 8.0 px before they were dropped) */
@@ -647,10 +660,10 @@ int main(void)
         cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
         cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
-        cmocka_unit_test(deck_ends),                   cmocka_unit_test(band_excursions),
-        cmocka_unit_test(chroma_snap_runs),            cmocka_unit_test(chroma_band_reach),
-        cmocka_unit_test(spikes_and_corners),          cmocka_unit_test(bridge_ends),
-        cmocka_unit_test(outer_reading),               cmocka_unit_test(polish_outer_ridge),
-        cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(deck_ends),                   cmocka_unit_test(bridges_off_backdrop),
+        cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
+        cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
+        cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
+        cmocka_unit_test(polish_outer_ridge),          cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
