@@ -1992,14 +1992,17 @@ typedef struct {
  * a contact shadow: a late start's curve from the flat roof went 3 px out over the
  * backdrop); a shallow dip, a wall's seam that meets a rounded nose, and a rough but
  * gradual run stay. With decks, of a far first try's bridges, the top's first-try
- * bridges over a dip 4.5 px or more inside its chord, and those of the long reach (not
+ * bridges over a dip 4.5 px or more inside its chord, and those of the long reach (also
  * from further back) entered by a 2.5 px drop, the one whose chord the dip lies deepest
  * inside wins, not the shortest: its end is the outline's own, where the chord from the
  * deck touches it (sedan 607's deck: the shortest ended 5.5 px inside, on the band's
  * edge; sedan 437's tail corner with a contact shadow, 4.1 px; without the drop, a
  * windscreen's concave foot took the most outward chord, 2.2 -> 3.4 px; from further
- * back, the start on a bump before a gentle concavity, sedan 939 1.7 -> 3.4 px, and a
- * 4 px dip's, coupe 734 2.2 -> 3.1); of those within 0.15 px of the deepest from its
+ * back, decks whose dip starts before the reach's start, sedans 809 4.5 -> 2.3 px and
+ * 811 3.5 -> 2.3, while a start on a bump before a gentle concavity went out over the
+ * backdrop: sedan 939 1.7 -> 3.4 px over a soft falloff, and sedans 539 with a contact
+ * shadow, SUV 638, coupes 1016 with one, 721 and 734 over a sharp step, 3.1-3.4 px,
+ * which retreat_to_step takes back); of those within 0.15 px of the deepest from its
  * start, the shortest, if 4 points or more shorter (past the touch the depth creeps up
  * by noise along a straight deck into the tail's corner). A bridge so chosen beats any
  * other. A
@@ -2179,11 +2182,12 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     if (stage && in < 3.0) /* a deck's dip sags inside its chord, not only the curve */
                         continue;
                     /* the shortest bridge, or where the dip runs along a deck (a far first try,
-                     * one on the top 4.5 px inside its chord, the long reach entered by a drop)
+                     * one on the top 4.5 px inside its chord, the long reach entered by a drop,
+                     * from the dip or from further back)
                      * the one whose chord it lies deepest inside: its end is where the outline
                      * comes out of the band, not on the band's edge */
                     const int by_in =
-                        decks && (far || (!stage && top && in >= 4.5) || (stage == 2 && steep >= 2.5));
+                        decks && (far || (!stage && top && in >= 4.5) || (stage >= 2 && steep >= 2.5));
                     if (!(outside <= out_max && depth >= (stage ? 3.0 : 1.5)))
                         continue;
                     if (by_in) {

@@ -293,10 +293,10 @@ static void top_dips(void **state)
  * rounds into the tail, the contour along the band's edge for 40-80 px, and the
  * shortest bridge ended on that edge still: a far first try (530 6.89 -> 1.60 px, with
  * a contact shadow 3.51 -> 1.52; 721 4.07 -> 1.96, 5.35 -> 1.90) and the long reach's
- * deepest chord (607 5.46 -> 1.52, 3.59 -> 2.28; 809 with one 3.24 -> 2.12) bridge them
- * to where the outline comes out; so does the deepest chord over a short deep notch at
- * a tail corner (sedan 437 with a contact shadow 4.06 -> 2.38, coupe 1013 5.35 ->
- * 1.18). With the frames where a far or most outward chord went out over a gradual
+ * deepest chord (607 5.46 -> 1.52, 3.59 -> 2.28; 809 with one 3.24 -> 2.12; from further
+ * back, 809 4.49 -> 2.28 and 811 3.53 -> 2.26) bridge them to where the outline comes
+ * out; so does the deepest chord over a short deep notch at a tail corner (sedan 437
+ * with a contact shadow 4.06 -> 2.38, coupe 1013 5.35 -> 1.18). With the frames where a far or most outward chord went out over a gradual
  * deck, a windscreen's concave foot or a shallower dip while the tries were looser
  * (sedans 310 with a contact shadow, 420 and 539 with one, SUVs 307 with one and 407,
  * coupes 424 and 734: 3.1-3.4 px). */
@@ -306,7 +306,7 @@ static void deck_ends(void **state)
     static const int cases[][3] = {{0, 530, 0}, {0, 530, 1}, {0, 721, 0}, {0, 721, 1}, {0, 607, 0},
                                    {0, 607, 1}, {0, 809, 1}, {0, 437, 1}, {3, 1013, 0}, {0, 310, 1},
                                    {0, 420, 0}, {0, 539, 1}, {2, 307, 1}, {2, 407, 0}, {3, 424, 0},
-                                   {3, 734, 0}};
+                                   {3, 734, 0}, {0, 809, 0}, {0, 811, 0}};
     grey_cases("deck ends", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
