@@ -1998,16 +1998,15 @@ typedef struct {
  * deck touches it (sedan 607's deck: the shortest ended 5.5 px inside, on the band's
  * edge; sedan 437's tail corner with a contact shadow, 4.1 px; without the drop, a
  * windscreen's concave foot took the most outward chord, 2.2 -> 3.4 px; from further
- * back, decks whose dip starts before the reach's start, sedans 809 4.5 -> 2.3 px and
- * 811 3.5 -> 2.3, while a start on a bump before a gentle concavity went out over the
- * backdrop: sedan 939 1.7 -> 3.4 px over a soft falloff, and sedans 539 with a contact
- * shadow, SUV 638, coupes 1016 with one, 721 and 734 over a sharp step, 3.1-3.4 px,
- * which retreat_to_step takes back); of those within 0.15 px of the deepest from its
- * start, the shortest, if 4 points or more shorter (past the touch the depth creeps up
- * by noise along a straight deck into the tail's corner). A bridge so chosen beats any
- * other. A
- * cut-out's alpha has no band at the backdrop's brightness, and there the most outward
- * chord went over a roof's fin from the roof on both sides (the Defender's photograph).
+ * back, decks whose drop to the band begins before the dip's marks, sedans 809 4.5 ->
+ * 2.3 px and 811 3.5 -> 2.3, while a start on a bump before a gentle concavity can go
+ * out over the backdrop: sedan 939 1.7 -> 3.4 px over a soft falloff; over a sharp
+ * step retreat_to_step takes it back, SUV 638 3.2 -> 2.0 and coupe 721 3.0 -> 1.4 px);
+ * of those within 0.15 px of the deepest from its start, the shortest, if 4 points or
+ * more shorter (past the touch the depth creeps up by noise along a straight deck into
+ * the tail's corner). A bridge so chosen beats any other. A cut-out's alpha has no
+ * band at the backdrop's brightness, and there the most outward chord went over a
+ * roof's fin from the roof on both sides (the Defender's photograph).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
                              int strict_long, int decks)
