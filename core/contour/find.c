@@ -1357,6 +1357,27 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
  * half-level crossing of its first 2 px is the edge. The point moves there if a point
  * before the bridges lay within 1 px of it. The moves go through apply_moves. Returns
  * the points moved. */
+/* Of the closed polygon pre (npre points), the point nearest (x, y) within w points of
+ * point c either way (all of them if w >= npre / 2); *d2 its squared distance */
+static size_t nearest_near(const double *pre, size_t npre, size_t c, long w, double x, double y, double *d2)
+{
+    const int all = w >= (long)(npre / 2);
+    const long t0 = all ? 0 : -w, t1 = all ? (long)npre - 1 : w;
+    if (all)
+        c = 0;
+    size_t nb = c;
+    *d2 = INFINITY;
+    for (long t = t0; t <= t1; t++) {
+        size_t j = (size_t)(((long)c + t) % (long)npre + (long)npre) % npre;
+        double dx = pre[2 * j] - x, dy = pre[2 * j + 1] - y;
+        if (dx * dx + dy * dy < *d2) {
+            *d2 = dx * dx + dy * dy;
+            nb = j;
+        }
+    }
+    return nb;
+}
+
 static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t npre, const mc_plane *ch, int nc,
                               double ox, double oy)
 {
@@ -1368,15 +1389,8 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
     const double orient = orientation(xy, n), ymid = y_middle(xy, n), step = 0.5;
     enum { K0 = -28, K1 = 8, KB = 4, NK = K1 - K0 + 1, W = 48 }; /* samples at step * k: -14 to 4 px; the backdrop from KB on */
     const float SHARP = 0.24f;
-    size_t pj = 0; /* the point before the bridges nearest the current one, followed along */
-    double db = INFINITY; /* squared distances */
-    for (size_t j = 0; j < npre; j++) {
-        double dx = pre[2 * j] - xy[0], dy = pre[2 * j + 1] - xy[1];
-        if (dx * dx + dy * dy < db) {
-            db = dx * dx + dy * dy;
-            pj = j;
-        }
-    }
+    double db; /* squared distances */
+    size_t pj = nearest_near(pre, npre, 0, (long)npre, xy[0], xy[1], &db); /* followed along the contour */
     for (size_t i = 0; i < n; i++) {
         const double x = xy[2 * i], y = xy[2 * i + 1];
         const size_t pn = (pj + 1) % npre;
@@ -1386,17 +1400,7 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
         }
         if (pre[2 * pj] == x && pre[2 * pj + 1] == y)
             continue;
-        size_t nb = pj;
-        db = INFINITY;
-        for (long t = -W; t <= W; t++) {
-            size_t j = (size_t)(((long)pj + t) % (long)npre + (long)npre) % npre;
-            double dx = pre[2 * j] - x, dy = pre[2 * j + 1] - y;
-            if (dx * dx + dy * dy < db) {
-                db = dx * dx + dy * dy;
-                nb = j;
-            }
-        }
-        pj = nb;
+        pj = nearest_near(pre, npre, pj, W, x, y, &db);
         double tx, ty, nx, ny;
         if (db < 1.25 * 1.25 || !top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
             continue;
@@ -1433,14 +1437,9 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
         if (q < 0)
             continue;
         const double e = step * (q + K0 - (half - pr[q]) / (pr[q - 1] - pr[q]));
-        const double ex = x + e * nx, ey = y + e * ny;
-        int near = 0;
-        for (long t = -W; t <= W && !near; t++) {
-            size_t j = (size_t)(((long)pj + t) % (long)npre + (long)npre) % npre;
-            double dx = pre[2 * j] - ex, dy = pre[2 * j + 1] - ey;
-            near = dx * dx + dy * dy <= 1.0;
-        }
-        if (!near)
+        double de;
+        nearest_near(pre, npre, pj, W, x + e * nx, y + e * ny, &de);
+        if (de > 1.0)
             continue;
         off[2 * i] = e * nx;
         off[2 * i + 1] = e * ny;
@@ -2218,12 +2217,10 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     if (cand[c].i == cand[w].i && cand[c].in >= cand[w].in - tol && cand[c].j <= cand[w].j - gap &&
                         cand[c].j < cand[v].j)
                         v = c;
-                w = v;
-                bin = 1;
-                bi = cand[w].i;
-                bj = cand[w].j;
-                best = cand[w].in;
-                memcpy(bT, cand[w].T, sizeof bT);
+                bin = 1; /* no shortest bridge wins from here on */
+                bi = cand[v].i;
+                bj = cand[v].j;
+                memcpy(bT, cand[v].T, sizeof bT);
             }
         }
         if (bi < 0) { /* no notch here: on past the group, as the first stage saw it */
