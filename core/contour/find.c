@@ -1036,9 +1036,20 @@ static void signed_distance(const unsigned char *mask, int w, int h, int *dist, 
  * out from it (its ramp is slow and lopsided: coupe 536 with a contact shadow). Then
  * a point out past the edge (by 1 to SNAP_SPIKE px) with moved points within
  * SNAP_SPIKE_PTS on both sides goes onto it too: the polish's spike between two dips
- * (sedan 532), not the outline. Points that land within 0.3 px of the one before are
- * dropped. Returns the new count (n, unchanged, if out of memory). */
-static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
+ * (sedan 532), not the outline. The moved points then go onto the luminance step near
+ * them where one shows (luma_step_near: the frame ch, nc channels, the box at (ox, oy)),
+ * through apply_moves' median (a lone point's step may be a thin band's lower edge:
+ * coupe 616 1.32 -> 3.01 px without it): a JPEG keeps the chroma at half resolution in
+ * blocks, so its edge can run flat along a block row 2-3 px out past a slanted outline
+ * whose faint luminance step the polish was on (coupe 911 3.27 -> 1.52 px, with a
+ * contact shadow 3.50 -> 1.78; sedan 922 3.05 -> 1.33). Points that land within
+ * 0.3 px of the one before are dropped. Returns the new count (n, unchanged, if out of
+ * memory). */
+static double luma_step_near(const mc_plane *ch, int nc, double x, double y0, double ox, double oy);
+static size_t apply_moves(double *xy, size_t n, double *off, unsigned char *moved);
+
+static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw, const mc_plane *ch, int nc, double ox,
+                             double oy)
 {
     enum { SNAP_SPIKE_PTS = 4 };
     const double SNAP_DEEP = 2.5, SNAP_SPIKE = 8;
@@ -1052,7 +1063,7 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
                     snap[k] = snap[X - 1] + (snap[e] - snap[X - 1]) * (float)(k - X + 1) / (float)(e - X + 1);
             X = e;
         }
-    /* cand: 0 none, 1 a candidate, 2 one more than SNAP_DEEP inside, 3 moved */
+    /* cand: 0 none, 1 a candidate, 2 one more than SNAP_DEEP inside, 3 moved, 4 moved as a spike */
     unsigned char *cand = malloc(n ? n : 1);
     if (!cand)
         return n;
@@ -1094,9 +1105,21 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw)
             before |= cand[(i + n - q) % n] == 3;
             after |= cand[(i + q) % n] == 3;
         }
-        if (before && after)
+        if (before && after) {
             xy[2 * i + 1] = snap[X];
+            cand[i] = 4; /* moved, not counted as moved by the points after it */
+        }
     }
+    double *off = calloc(2 * (n ? n : 1), sizeof *off);
+    for (size_t i = 0; off && i < n; i++)
+        if (cand[i] >= 3) {
+            const double y = luma_step_near(ch, nc, xy[2 * i], xy[2 * i + 1], ox, oy);
+            if (y == y)
+                off[2 * i + 1] = y - xy[2 * i + 1];
+        }
+    if (off)
+        apply_moves(xy, n, off, NULL);
+    free(off);
     free(cand);
     size_t o = 0;
     for (size_t i = 0; i < n; i++)
@@ -1173,6 +1196,50 @@ static float luma_across(const mc_plane *ch, int nc, double x, double y, double 
             acc += c[q];
     }
     return acc / (7 * nc);
+}
+
+/* The row of the luminance step near a chroma edge at row y0 of column x (box
+ * coordinates, the box at (ox, oy) of the frame ch): the luminance down the column
+ * (7 px wide) against the backdrop's from 6 to 3.5 px above y0; its foot, the first of
+ * three samples past 4 times the backdrop's noise (3/255 at least), 2 px above y0 to
+ * 2.5 px below it; the step, a rise of 4/255 or more 2 px past the foot that holds at
+ * half of it 5 px past the foot (a thin dark rim over a light band is no step: coupe
+ * 1016 with a contact shadow, 1.59 -> 4.04 px without that test); and the row where the
+ * luminance crosses half of it, from 1 px above y0 to 3 px below (the chroma bleeds out
+ * past the outline, not in). NAN where no such step shows: a sliver that differs from
+ * the backdrop in chroma alone keeps its chroma edge. */
+static double luma_step_near(const mc_plane *ch, int nc, double x, double y0, double ox, double oy)
+{
+    enum { K0 = -12, K1 = 16, NK = K1 - K0 + 1, NB = 6 }; /* samples at step * k: -6 to 8 px; the backdrop's NB */
+    const double step = 0.5, FOOT = 2.5, LO = -1.0, HI = 3.0;
+    const float T_MIN = 3.0f / 255, RISE = 4.0f / 255;
+    float pr[NK], lb = 0, noise = 0;
+    for (int k = 0; k < NK; k++)
+        pr[k] = luma_across(ch, nc, x + ox, y0 + oy, 0, 1, 1, 0, step * (k + K0));
+    for (int k = 0; k < NB; k++)
+        lb += pr[k] / NB;
+    for (int k = 0; k < NB; k++)
+        noise += (pr[k] - lb) * (pr[k] - lb);
+    noise = sqrtf(noise / NB);
+    const float T = fmaxf(4 * noise, T_MIN);
+    int foot = -1;
+    for (int k = -4 - K0; k + 2 < NK && step * (k + K0) <= FOOT; k++)
+        if (fabsf(pr[k] - lb) > T && fabsf(pr[k + 1] - lb) > T && fabsf(pr[k + 2] - lb) > T) {
+            foot = k;
+            break;
+        }
+    if (foot < 0 || foot + 10 >= NK)
+        return NAN;
+    const float sg = pr[foot + 4] > lb ? 1.0f : -1.0f, rise = sg * (pr[foot + 4] - lb);
+    if (rise < RISE || sg * (pr[foot + 10] - lb) < 0.5f * rise)
+        return NAN;
+    const float half = lb + 0.5f * (pr[foot + 4] - lb);
+    for (int k = foot - 2 > 1 ? foot - 2 : 1; k <= foot + 4; k++)
+        if (sg * (pr[k] - half) > 0 && sg * (pr[k - 1] - half) <= 0) {
+            const double e = step * (k - 1 + K0 + (half - pr[k - 1]) / (pr[k] - pr[k - 1]));
+            return e >= LO && e <= HI ? y0 + e : NAN;
+        }
+    return NAN;
 }
 
 /* Applies the moves off (a vector per point of the closed contour xy, n points; 0 for
@@ -2897,7 +2964,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             if (on_backdrop)
                 out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
             if (pocket)
-                nr = snap_to_chroma(res, nr, snapy, rw);
+                nr = snap_to_chroma(res, nr, snapy, rw, ch, nc, rx0, ry0);
             nr = cut_loops(res, nr, 40);
             nr = drop_excursions(res, nr);
             if (pocket)

@@ -339,11 +339,16 @@ static void band_excursions(void **state)
  * outline); a spike between two snapped dips goes onto the line (sedan 532, 3.4 px
  * before). The others are frames where a run that does reach deeper must still be
  * moved whole (sedans 312 and 319, coupes 319 and 428: a rule that snapped point by
- * point, or only near the band's edge, left them at 3.0-6.1 px). */
+ * point, or only near the band's edge, left them at 3.0-6.1 px). And frames where the
+ * JPEG's chroma, kept at half resolution in blocks, has its edge run flat along a block
+ * row 2-3 px out past a slanted outline: the moved points go onto the faint luminance
+ * step near them (coupe 911 3.27 -> 1.52 px, with a contact shadow 3.50 -> 1.78; sedan
+ * 922 3.05 -> 1.33). */
 static void chroma_snap_runs(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 536, 1}, {0, 532, 0}, {0, 312, 0}, {0, 319, 0}, {3, 319, 0}, {3, 428, 0}};
+    static const int cases[][3] = {{3, 536, 1}, {0, 532, 0}, {0, 312, 0}, {0, 319, 0}, {3, 319, 0},
+                                   {3, 428, 0}, {3, 911, 0}, {3, 911, 1}, {0, 922, 0}};
     grey_cases("chroma snap runs", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
