@@ -407,13 +407,14 @@ static int cmd_contour(int argc, char **argv)
         ymax = fmax(ymax, r.xy[2 * i + 1]);
     }
     printf("%s: %zu points, box %.1f x %.1f px (height/length %.4f), object %s (backdrop residual %.3f%s), shadow %.1f %% of the frame left "
-           "out, snake %d steps%s, %zu points moved out to a faint top, %zu onto a band's chroma, %zu px of slit filled; "
+           "out, snake %d steps%s, %zu points moved out to a faint top, %zu onto a band's chroma, %zu back in onto "
+           "the body's tint, %zu px of slit filled; "
            "%.1f ms prepare, %.1f ms GVF "
            "(%d V-cycles), %.1f ms snake, %.1f ms polish\n",
            img, r.count, xmax - xmin, ymax - ymin, (ymax - ymin) / (xmax - xmin), si.segmented ? "by GrabCut" : r.from_alpha ? "from alpha" : "from colour",
            si.segmented ? si.backdrop_residual : r.backdrop_residual,
            !si.segmented ? "" : seg == MC_SEGMENT_GRABCUT ? ": --segment grabcut" : ": a scene, segmented by GrabCut",
-           100 * r.shadow_frac, r.snake.iterations, r.snake.converged ? "" : " (not converged)", r.departed, r.chroma_moved, r.slit_px,
+           100 * r.shadow_frac, r.snake.iterations, r.snake.converged ? "" : " (not converged)", r.departed, r.chroma_moved, r.chroma_retreated, r.slit_px,
            r.ms_prepare, r.ms_gvf, r.gvf.cycles,
            r.ms_snake, r.ms_polish);
     printf("wrote %s%s%s\n", out, overlay ? " and " : "", overlay ? overlay : "");

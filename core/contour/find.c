@@ -1629,6 +1629,123 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
     return cnt;
 }
 
+/* Retreats onto the chroma: a point on the upper half of the outline that lies out over
+ * the backdrop goes in onto the object's chroma edge. A bridge's curve can bow out past
+ * a band that meets the outline at the backdrop's brightness (sedan 939's deck: 3.43 px
+ * out over a soft falloff, where the same bridge's start mends sedan 809's). There the
+ * luminance says nothing, but a grey body's tint runs on through its highlight band (a
+ * specular highlight adds white light, the body's own colour stays in it), and the
+ * backdrop is the backdrop's grey. Profiles as in reach_chroma_band, from 8 px in to
+ * 10 px out in half-pixel steps along the outward normal (on the frame ch; ox, oy: xy's
+ * origin in it). The backdrop's chroma and luminance are the means from 5 px out, the
+ * object's chroma the mean 6 to 8 px in. Where those two chromas differ by 6/255 or more
+ * (a fainter tint is no match for JPEG's half-resolution chroma), the profile is
+ * projected on their difference (1 the object, 0 the backdrop), and the backdrop's
+ * samples are steady (the projection's rms under 0.2), the point moves in to the first
+ * half-crossing inward (two samples past it) if that lies 1.25 to 6 px in, every sample
+ * from 0.5 px out to the crossing is of the backdrop's brightness (to 4/255: no step
+ * the contour could be on), and the point's samples from 1 px in out are of the
+ * backdrop's chroma (the projection under 0.25). A chroma that bleeds out past the
+ * outline only stops the move short of it. The moves go through apply_moves. Returns
+ * their count. */
+static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
+{
+    const float CHROMA_MIN = 6.0f / 255, LUMA_TOL = 4.0f / 255;
+    if (n < 8 || nc < 3)
+        return 0;
+    double *off = calloc(2 * n, sizeof *off);
+    if (!off)
+        return 0;
+    const double orient = orientation(xy, n), step = 0.5, ymid = y_middle(xy, n);
+    /* samples at step * k; KB: the backdrop's first, KO: the object's last, KP: the
+     * point's own (to 1 px in) */
+    enum { K0 = -16, K1 = 20, KB = 10, KO = -12, KP = -2, NK = K1 - K0 + 1 };
+#pragma omp parallel for schedule(dynamic, 32)
+    for (size_t i = 0; i < n; i++) {
+        double tx, ty, nx, ny;
+        if (!top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
+            continue;
+        const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
+        float cr[NK][4], lu[NK], pr[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, dd = 0, noise = 0;
+        unsigned char have[NK] = {0};
+        /* each sample only once it is wanted: most points lie on an edge, and the
+         * point's own samples (1 px in to 0.5 px out, all of the backdrop's brightness
+         * for a move) differ there */
+#define RTC_SAMPLE(k)                                                                                                  \
+    do {                                                                                                               \
+        if (!have[k]) {                                                                                                \
+            chroma_across(ch, nc, px, py, nx, ny, tx, ty, ((k) + K0) * step, cr[k], &lu[k]);                           \
+            have[k] = 1;                                                                                               \
+        }                                                                                                              \
+    } while (0)
+        RTC_SAMPLE(KP - K0);
+        RTC_SAMPLE(1 - K0);
+        if (fabsf(lu[KP - K0] - lu[1 - K0]) >= 2 * LUMA_TOL)
+            continue;
+        for (int k = KB - K0; k < NK; k++) {
+            RTC_SAMPLE(k);
+            for (int q = 0; q < nc; q++)
+                cb[q] += cr[k][q] / (K1 - KB + 1);
+            lb += lu[k] / (K1 - KB + 1);
+        }
+        int ok = 1;
+        for (int k = KP - K0; k <= 1 - K0 && ok; k++) {
+            RTC_SAMPLE(k);
+            ok = fabsf(lu[k] - lb) < LUMA_TOL;
+        }
+        if (!ok)
+            continue;
+        for (int k = 0; k <= KO - K0; k++) {
+            RTC_SAMPLE(k);
+            for (int q = 0; q < nc; q++)
+                co[q] += cr[k][q] / (KO - K0 + 1);
+        }
+        for (int q = 0; q < nc; q++) {
+            d[q] = co[q] - cb[q];
+            dd += d[q] * d[q];
+        }
+        dd = sqrtf(dd);
+        if (dd < CHROMA_MIN)
+            continue;
+#define RTC_PROJECT(k)                                                                                                 \
+    do {                                                                                                               \
+        RTC_SAMPLE(k);                                                                                                 \
+        float v_ = 0;                                                                                                  \
+        for (int q_ = 0; q_ < nc; q_++)                                                                                \
+            v_ += (cr[k][q_] - cb[q_]) * d[q_];                                                                        \
+        pr[k] = v_ / (dd * dd);                                                                                        \
+    } while (0)
+        for (int k = KB - K0; k < NK; k++) {
+            RTC_PROJECT(k);
+            noise += pr[k] * pr[k];
+        }
+        if (sqrtf(noise / (K1 - KB + 1)) > 0.2f)
+            continue;
+        int q = -1;
+        RTC_PROJECT(1 - K0);
+        for (int k = 1 - K0; k >= 1 && ok; k--) {
+            RTC_PROJECT(k - 1);
+            if (pr[k] >= 0.5f && pr[k - 1] >= 0.5f) {
+                q = k;
+                break;
+            }
+            ok = fabsf(lu[k] - lb) < LUMA_TOL && (k < KP - K0 || pr[k] < 0.25f);
+        }
+#undef RTC_PROJECT
+#undef RTC_SAMPLE
+        if (q < 0 || !ok || q > -3 - K0) /* the crossing 1.25 px in at least (below) */
+            continue;
+        double e = step * (q + K0 + (pr[q] - 0.5f) / (pr[q] - pr[q + 1] + 1e-12f));
+        if (e > -1.25 || e < -6)
+            continue;
+        off[2 * i] = e * nx;
+        off[2 * i + 1] = e * ny;
+    }
+    size_t cnt = apply_moves(xy, n, off, NULL);
+    free(off);
+    return cnt;
+}
+
 /* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
  * took out over the backdrop and back (a JPEG block's chroma bleeding past a grey top:
  * sedan 426's nose, 505's tail). A run is one where, off the chord from the point before
@@ -2933,7 +3050,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
          * (coupe 536 with a contact shadow: its curve went 5 px out round the tail). Where
          * the two polishes agree to half a pixel, the first stands alone. */
         double *res0 = NULL, *resA = NULL, *polA = NULL; /* the snake's points; alt 0's result, its polish */
-        size_t nr0 = nr, nrA = 0, capA = 0, depA = 0, chrA = 0;
+        size_t nr0 = nr, nrA = 0, capA = 0, depA = 0, chrA = 0, retA = 0;
         if (on_backdrop && (res0 = malloc(2 * nr * sizeof *res0)) != NULL)
             memcpy(res0, res, 2 * nr * sizeof *res0);
         for (int alt = 0; alt < (res0 ? 2 : 1); alt++) {
@@ -2941,7 +3058,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 double *r1 = malloc(2 * (nr0 + 8) * sizeof *r1);
                 if (!r1)
                     break; /* alt 0's result stands */
-                resA = res, nrA = nr, capA = rcap, depA = out->departed, chrA = out->chroma_moved;
+                resA = res, nrA = nr, capA = rcap, depA = out->departed, chrA = out->chroma_moved,
+                retA = out->chroma_retreated;
                 res = r1, nr = nr0, rcap = nr0 + 8;
                 memcpy(res, res0, 2 * nr0 * sizeof *res);
             }
@@ -3005,6 +3123,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
                 unsigned char *moved = calloc(nr ? nr : 1, 1); /* NULL: drop_spikes takes no bulge */
                 out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
+                /* and a bridge's curve bowed out over the backdrop goes back in onto a tint */
+                out->chroma_retreated = retreat_to_chroma(res, nr, ch, nc, rx0, ry0);
                 nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
                 free(moved);
             }
@@ -3017,7 +3137,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 out->outer_reading = 1;
             } else {
                 free(res);
-                res = resA, nr = nrA, rcap = capA, out->departed = depA, out->chroma_moved = chrA;
+                res = resA, nr = nrA, rcap = capA, out->departed = depA, out->chroma_moved = chrA,
+                out->chroma_retreated = retA;
             }
         }
         for (size_t i = 0; i < nr; i++) {

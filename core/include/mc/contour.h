@@ -201,6 +201,8 @@ typedef struct mc_contour_result {
                         sliver on a top that the edge map shows no ridge for) */
     size_t chroma_moved; /* points moved out onto a band's chroma edge (a grey top where a
                             highlight band meets the outline at the backdrop's brightness) */
+    size_t chroma_retreated; /* points moved in from over the backdrop onto the object's chroma
+                                edge (a bridge's curve bowed out past such a band) */
     size_t slit_px;  /* working pixels of thin slits along a band filled into the mask */
     int outer_reading; /* the contour of the outermost ridges on the top won (mc_contour_find: a
                           highlight band's edge lay inside the outline there) */

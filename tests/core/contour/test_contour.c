@@ -131,9 +131,10 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
     assert_int_equal(mc_contour_find(ch, 3, NULL, NULL, NULL, &r), MC_OK);
     studio_score sc = studio_compare(&f, r.xy, r.count);
     print_message("%-9s %-4s seed %u%s: mean %.3f p95 %.3f max %.2f px, slit %zu px, %zu points moved out, %zu onto a "
-                  "band's chroma%s\n",
+                  "band's chroma, %zu back in onto the body's tint%s\n",
                   style_name[style], colour_name[colour], seed, contact ? " with a contact shadow" : "", sc.mean, sc.p95,
-                  sc.max, r.slit_px, r.departed, r.chroma_moved, r.outer_reading ? ", the outer reading" : "");
+                  sc.max, r.slit_px, r.departed, r.chroma_moved, r.chroma_retreated,
+                  r.outer_reading ? ", the outer reading" : "");
     assert_int_equal(crossings(r.xy, r.count), 0);
     assert_true(sc.mean < 0.5);
     assert_true(sc.p95 < 1.0);
@@ -313,13 +314,16 @@ static void deck_ends(void **state)
 /* Bridges that went out over the backdrop: a long reach from a hidden deck over a tail
  * whose outline is a visible sharp step (coupe 1016 3.74 -> 1.86 px, SUV 638 with a
  * contact shadow 4.01 -> 1.95, coupe 721 3.89 -> 1.37: the curve's points go back onto
- * the step that the contour before the bridge lay on), and a deepest chord that slid
+ * the step that the contour before the bridge lay on), a deepest chord that slid
  * along a straight deck into the tail's corner (sedan 517 with a contact shadow 3.27 ->
- * 2.46, coupe 721 with one 3.52 -> 1.38: the shortest within 0.15 px of its depth). */
+ * 2.46, coupe 721 with one 3.52 -> 1.38: the shortest within 0.15 px of its depth), and
+ * a long reach's curve over a soft falloff, out over the backdrop's grey past a band
+ * that keeps the body's tint (sedan 939 3.43 -> 2.38: the curve goes back in onto the
+ * tint's edge). */
 static void bridges_off_backdrop(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1}, {3, 721, 0}, {3, 721, 1}, {0, 517, 1}, {3, 600, 0}};
+    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1}, {3, 721, 0}, {3, 721, 1}, {0, 517, 1}, {3, 600, 0}, {0, 939, 0}};
     grey_cases("bridges off the backdrop", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
