@@ -1534,6 +1534,28 @@ static void chroma_across(const mc_plane *ch, int nc, double x, double y, double
     *lu = m;
 }
 
+/* The difference d (nc channels) of the object's chroma co from the backdrop's cb, and
+ * its length */
+static float chroma_apart(const float *co, const float *cb, int nc, float *d)
+{
+    float dd = 0;
+    for (int q = 0; q < nc; q++) {
+        d[q] = co[q] - cb[q];
+        dd += d[q] * d[q];
+    }
+    return sqrtf(dd);
+}
+
+/* The chroma c projected on the difference d (of length dd) from the backdrop's cb: 1
+ * the object's, 0 the backdrop's */
+static float chroma_project(const float *c, const float *cb, const float *d, float dd, int nc)
+{
+    float v = 0;
+    for (int q = 0; q < nc; q++)
+        v += (c[q] - cb[q]) * d[q];
+    return v / (dd * dd);
+}
+
 /* A grey body's top where a highlight band meets the outline at the backdrop's own
  * brightness has no luminance edge for a stretch: the contour, last of all, may still
  * lie on the band's lower edge, 2 to 8 px inside, under a band that only its chroma
@@ -1572,7 +1594,7 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
         if (!top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
             continue;
         const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
-        float cr[NK][4], lu[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, dd = 0;
+        float cr[NK][4], lu[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0;
         for (int k = 0; k < NK; k++)
             chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
         for (int k = KB - K0; k < NK; k++) {
@@ -1583,20 +1605,12 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
         for (int k = 0; k <= KO; k++)
             for (int q = 0; q < nc; q++)
                 co[q] += cr[k][q] / (KO + 1);
-        for (int q = 0; q < nc; q++) {
-            d[q] = co[q] - cb[q];
-            dd += d[q] * d[q];
-        }
-        dd = sqrtf(dd);
+        const float dd = chroma_apart(co, cb, nc, d);
         if (dd < CHROMA_FAINT)
             continue;
         float pr[NK], noise = 0;
-        for (int k = 0; k < NK; k++) {
-            float v = 0;
-            for (int q = 0; q < nc; q++)
-                v += (cr[k][q] - cb[q]) * d[q];
-            pr[k] = v / (dd * dd);
-        }
+        for (int k = 0; k < NK; k++)
+            pr[k] = chroma_project(cr[k], cb, d, dd, nc);
         for (int k = KB - K0; k < NK; k++)
             noise += pr[k] * pr[k];
         if (sqrtf(noise / (K1 - KB + 1)) > 0.2f)
@@ -1666,7 +1680,7 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
         if (!top_normal(xy, n, i, orient, ymid, &tx, &ty, &nx, &ny))
             continue;
         const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
-        float cr[NK][4], lu[NK], pr[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, dd = 0, noise = 0;
+        float cr[NK][4], lu[NK], pr[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, noise = 0;
         unsigned char have[NK] = {0};
         /* each sample only once it is wanted: most points lie on an edge, and the
          * point's own samples (1 px in to 0.5 px out, all of the backdrop's brightness
@@ -1700,20 +1714,13 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
             for (int q = 0; q < nc; q++)
                 co[q] += cr[k][q] / (KO - K0 + 1);
         }
-        for (int q = 0; q < nc; q++) {
-            d[q] = co[q] - cb[q];
-            dd += d[q] * d[q];
-        }
-        dd = sqrtf(dd);
+        const float dd = chroma_apart(co, cb, nc, d);
         if (dd < CHROMA_MIN)
             continue;
 #define RTC_PROJECT(k)                                                                                                 \
     do {                                                                                                               \
         RTC_SAMPLE(k);                                                                                                 \
-        float v_ = 0;                                                                                                  \
-        for (int q_ = 0; q_ < nc; q_++)                                                                                \
-            v_ += (cr[k][q_] - cb[q_]) * d[q_];                                                                        \
-        pr[k] = v_ / (dd * dd);                                                                                        \
+        pr[k] = chroma_project(cr[k], cb, d, dd, nc);                                                                  \
     } while (0)
         for (int k = KB - K0; k < NK; k++) {
             RTC_PROJECT(k);
