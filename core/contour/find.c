@@ -1753,90 +1753,6 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
     return cnt;
 }
 
-/* Fills tinted notches: a short run of points (2 to 8) on the upper half of the outline
- * whose apex lies 1.6 px or more inside the chord from the point before it to the point
- * after, and 0.3 times the chord or more (none of the run more than 0.5 px out past it;
- * the chord faces up). Such a notch where the frame halfway from the apex to the chord
- * still carries the body's tint is a band's lower edge that the contour dropped to for a
- * few points, not the outline (sedan 1066's deck: 3 points 3.1 px in between two stretches
- * on the outline). The tint: the chroma there (on the frame ch, ox, oy: xy's origin in it,
- * 7 px along the chord), projected on the difference between the body's chroma 2 to 3 px
- * in from the apex and the backdrop's 4 to 6 px out past the chord (6/255 or more apart),
- * is 0.5 or more. A notch into the backdrop, the outline's own, has the backdrop's chroma
- * there. The chord takes the run's place, points about spacing apart. Returns the new
- * count. */
-static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy,
-                                  double spacing)
-{
-    const size_t RUN_MAX = 8;
-    const double H_MIN = 1.6, RATIO = 0.3, OUT_TOL = 0.5;
-    const float CHROMA_MIN = 6.0f / 255, TINT = 0.5f;
-    if (n < 32 || nc < 3)
-        return n;
-    const double orient = orientation(xy, n), ymid = y_middle(xy, n);
-    size_t m = 0;
-    for (size_t i = 0; i < n; i++) {
-        xy[2 * m] = xy[2 * i];
-        xy[2 * m + 1] = xy[2 * i + 1];
-        m++;
-        for (size_t L = RUN_MAX; L >= 2 && xy[2 * i + 1] < ymid; L--) {
-            size_t j = i + L + 1;
-            if (j >= n)
-                continue;
-            const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1]; /* i's copy: the chord may write over i */
-            double ux = xy[2 * j] - x0, uy = xy[2 * j + 1] - y0, c = hypot(ux, uy);
-            if (c < 0.5)
-                continue;
-            ux /= c;
-            uy /= c;
-            const double nx = orient * uy, ny = -orient * ux; /* the chord's outward normal */
-            if (ny > -0.5)
-                continue;
-            double hmax = 0, hmin = 0; /* inward of the chord */
-            size_t ap = i;
-            for (size_t q = i + 1; q < j; q++) {
-                double h = -((xy[2 * q] - x0) * nx + (xy[2 * q + 1] - y0) * ny);
-                if (h > hmax) {
-                    hmax = h;
-                    ap = q;
-                }
-                hmin = fmin(hmin, h);
-            }
-            if (hmax < H_MIN || hmax < RATIO * c || hmin < -OUT_TOL)
-                continue;
-            const double ax = xy[2 * ap] + ox, ay = xy[2 * ap + 1] + oy;
-            float cm[4], co[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0}, cs[4], l, dd = 0, v = 0;
-            chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, 0.5 * hmax, cm, &l);
-            for (int s = 2; s <= 3; s++) {
-                chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, -s, cs, &l);
-                for (int k = 0; k < nc; k++)
-                    co[k] += cs[k] / 2;
-            }
-            for (int s = 4; s <= 6; s++) {
-                chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, hmax + s, cs, &l);
-                for (int k = 0; k < nc; k++)
-                    cb[k] += cs[k] / 3;
-            }
-            for (int k = 0; k < nc; k++) {
-                const float d = co[k] - cb[k];
-                dd += d * d;
-                v += (cm[k] - cb[k]) * d;
-            }
-            if (sqrtf(dd) < CHROMA_MIN || v < TINT * dd)
-                continue;
-            int segs = (int)(c / spacing);
-            for (int q = 1; q < segs && m < j; q++) {
-                xy[2 * m] = x0 + ux * c * q / segs;
-                xy[2 * m + 1] = y0 + uy * c * q / segs;
-                m++;
-            }
-            i = j - 1; /* on from j */
-            break;
-        }
-    }
-    return m;
-}
-
 /* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
  * took out over the backdrop and back (a JPEG block's chroma bleeding past a grey top:
  * sedan 426's nose, 505's tail). A run is one where, off the chord from the point before
@@ -3216,7 +3132,6 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
                 /* and a bridge's curve bowed out over the backdrop goes back in onto a tint */
                 out->chroma_retreated = retreat_to_chroma(res, nr, ch, nc, rx0, ry0);
-                nr = fill_tinted_notches(res, nr, ch, nc, rx0, ry0, p.spacing_px);
                 nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
                 free(moved);
             }
