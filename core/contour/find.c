@@ -1681,17 +1681,10 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
             continue;
         const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
         float cr[NK][4], lu[NK], pr[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0, noise = 0;
-        unsigned char have[NK] = {0};
-        /* each sample only once it is wanted: most points lie on an edge, and the
-         * point's own samples (1 px in to 0.5 px out, all of the backdrop's brightness
-         * for a move) differ there */
-#define RTC_SAMPLE(k)                                                                                                  \
-    do {                                                                                                               \
-        if (!have[k]) {                                                                                                \
-            chroma_across(ch, nc, px, py, nx, ny, tx, ty, ((k) + K0) * step, cr[k], &lu[k]);                           \
-            have[k] = 1;                                                                                               \
-        }                                                                                                              \
-    } while (0)
+#define RTC_SAMPLE(k) chroma_across(ch, nc, px, py, nx, ny, tx, ty, ((k) + K0) * step, cr[k], &lu[k])
+        /* most points lie on an edge: the point's own samples (1 px in to 0.5 px out, all
+         * of the backdrop's brightness for a move) differ there, so those go first, then
+         * the backdrop's and the object's, and the samples between last */
         RTC_SAMPLE(KP - K0);
         RTC_SAMPLE(1 - K0);
         if (fabsf(lu[KP - K0] - lu[1 - K0]) >= 2 * LUMA_TOL)
@@ -1702,11 +1695,11 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
                 cb[q] += cr[k][q] / (K1 - KB + 1);
             lb += lu[k] / (K1 - KB + 1);
         }
+        RTC_SAMPLE(KP - K0 + 1);
+        RTC_SAMPLE(KP - K0 + 2);
         int ok = 1;
-        for (int k = KP - K0; k <= 1 - K0 && ok; k++) {
-            RTC_SAMPLE(k);
+        for (int k = KP - K0; k <= 1 - K0 && ok; k++)
             ok = fabsf(lu[k] - lb) < LUMA_TOL;
-        }
         if (!ok)
             continue;
         for (int k = 0; k <= KO - K0; k++) {
@@ -1717,29 +1710,25 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
         const float dd = chroma_apart(co, cb, nc, d);
         if (dd < CHROMA_MIN)
             continue;
-#define RTC_PROJECT(k)                                                                                                 \
-    do {                                                                                                               \
-        RTC_SAMPLE(k);                                                                                                 \
-        pr[k] = chroma_project(cr[k], cb, d, dd, nc);                                                                  \
-    } while (0)
         for (int k = KB - K0; k < NK; k++) {
-            RTC_PROJECT(k);
+            pr[k] = chroma_project(cr[k], cb, d, dd, nc);
             noise += pr[k] * pr[k];
         }
         if (sqrtf(noise / (K1 - KB + 1)) > 0.2f)
             continue;
+        for (int k = KO - K0 + 1; k < KP - K0; k++)
+            RTC_SAMPLE(k);
+#undef RTC_SAMPLE
+        for (int k = 0; k <= 1 - K0; k++)
+            pr[k] = chroma_project(cr[k], cb, d, dd, nc);
         int q = -1;
-        RTC_PROJECT(1 - K0);
         for (int k = 1 - K0; k >= 1 && ok; k--) {
-            RTC_PROJECT(k - 1);
             if (pr[k] >= 0.5f && pr[k - 1] >= 0.5f) {
                 q = k;
                 break;
             }
             ok = fabsf(lu[k] - lb) < LUMA_TOL && (k < KP - K0 || pr[k] < 0.25f);
         }
-#undef RTC_PROJECT
-#undef RTC_SAMPLE
         if (q < 0 || !ok || q > -3 - K0) /* the crossing 1.25 px in at least (below) */
             continue;
         double e = step * (q + K0 + (pr[q] - 0.5f) / (pr[q] - pr[q + 1] + 1e-12f));
