@@ -607,112 +607,156 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 tl = PT;
             int ok = 0, have_cp = 0;
             double V[32][2];
-            for (int round = 0; round < (int)k && na > 0; round++) {
-                na = 0;
-                for (size_t q = 0; q < k; q++)
-                    if (!dropped[q]) {
-                        act[na] = q;
-                        phi[na] = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT) / tl;
-                        na++;
-                    }
-                /* after a vertex was dropped from a good control polygon, the last
-                 * polyline less that vertex stands (see below); else the best polyline */
-                if (!(round > 0 && have_cp) && polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
-                    break;
-                ok = 1;
-                /* the control polygon, from two starts (the better fit kept): the
-                 * polyline's vertices, and the contour points where the template's
-                 * proportions put them */
-                double W[32][2];
-                for (size_t q = 0; q < na; q++) {
-                    size_t iq = at_arc(cum, n, P, s0 + phi[q] * len);
-                    W[q][0] = uv[2 * iq];
-                    W[q][1] = uv[2 * iq + 1];
+            /* A pass that ends without a control polygon that fits, two corners or more
+             * kept and some dropped, has lost its way: it dropped corners on the word of
+             * a polygon gone astray (on the Bronco, a boxy truck, a 6-vertex polygon
+             * that zigzags back along the roof turned a real corner the wrong way, and
+             * the roof's codes slid along it). It is run again, each fit after the first
+             * also held to its vertices' order along the stretch, and the second pass
+             * stands when it ends on a polygon that fits. */
+            size_t act0[32], vert0[32], na0 = 0;
+            int dropped0[32], ok0 = 0, cp0 = 0;
+            double V0[32][2];
+            for (int strict = 0; strict < 2; strict++) {
+                if (strict) { /* the first pass's result, should the second do no better */
+                    memcpy(act0, act, sizeof act);
+                    memcpy(vert0, vert, sizeof vert);
+                    memcpy(dropped0, dropped, sizeof dropped);
+                    memcpy(V0, V, sizeof V);
+                    na0 = na;
+                    ok0 = ok;
+                    cp0 = have_cp;
+                    na = k;
+                    memset(dropped, 0, sizeof dropped);
+                    ok = have_cp = 0;
                 }
-                /* after a vertex was dropped, the last fit less that vertex is the start */
-                if (!(round > 0 && have_cp))
-                    for (size_t q = 0; q < na; q++) {
-                        V[q][0] = uv[2 * vert[q]];
-                        V[q][1] = uv[2 * vert[q] + 1];
-                    }
-                /* (one corner between two ends, a wheel arch's top, is no polygon) */
-                double rv = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, V) : -1;
-                /* (the second start only when the first fits no better than a few px in a
-                 * thousand of the stretch) */
-                double rw = na >= 2 && !(rv >= 0 && rv < 1.5e-3 * len) ? corner_polygon_fit(uv, cum, n, P, s0, len, na, W)
-                                                                       : -1;
-                if (rw >= 0 && (rv < 0 || rw < rv)) {
-                    rv = rw;
-                    memcpy(V, W, na * sizeof V[0]);
-                }
-                have_cp = rv >= 0 && rv < 0.01 * len;
-                for (size_t q = 0; q < na && have_cp; q++) {
-                    /* a vertex far off the stretch: a fit gone astray */
-                    double bd = INFINITY;
-                    for (int j = 0; j <= 240; j++) {
-                        size_t ij = at_arc(cum, n, P, s0 + len * j / 240.0);
-                        bd = fmin(bd, hypot(uv[2 * ij] - V[q][0], uv[2 * ij + 1] - V[q][1]));
-                    }
-                    if (bd > 0.25 * len)
-                        have_cp = 0;
-                }
-                /* each vertex's turn against the template's sense: the control
-                 * polygon's, or the polyline's when the fit failed */
-                double worst = 0;
-                size_t wq = SIZE_MAX;
-                for (size_t q = 0; q < na; q++) {
-                    const double *pa, *pv, *pb;
-                    if (have_cp) {
-                        pa = q ? V[q - 1] : uv + 2 * idx[a];
-                        pv = V[q];
-                        pb = q + 1 < na ? V[q + 1] : uv + 2 * idx[b];
-                    } else {
-                        pa = uv + 2 * (q ? vert[q - 1] : idx[a]);
-                        pv = uv + 2 * vert[q];
-                        pb = uv + 2 * (q + 1 < na ? vert[q + 1] : idx[b]);
-                    }
-                    double tp = corner_turn(pa, pv, pb);
-                    double tt = tturn[prof->features[(a + 1 + act[q]) % F].index];
-                    if (against(tp, tt) && fabs(tp) > worst) {
-                        worst = fabs(tp);
-                        wq = act[q];
-                    }
-                }
-                /* two codes on one spot: a fit that slid a vertex onto its neighbour (the
-                 * polygon then has a corner fewer than it claims, and the morph squeezes
-                 * the template's panel between them to nothing: the Tesla's roof_front on
-                 * its windscreen's base, 542 elements past an error limit). Two codes
-                 * closer, for the stretch, than COLLAPSE of what the template has them:
-                 * the one of the two that turns less in the template goes by arc length
-                 * (an anchor stays) */
-                for (size_t r = 0; r <= na && wq == SIZE_MAX; r++) { /* the pair r - 1, r; -1 and na: the anchors */
-                    const size_t l = r - 1;
-                    if (l >= na && r >= na)
-                        break; /* no code between the anchors */
-                    const mc_feature *fl = l < na ? &prof->features[(a + 1 + act[l]) % F] : &prof->features[a];
-                    const mc_feature *fr = r < na ? &prof->features[(a + 1 + act[r]) % F] : &prof->features[b];
-                    const double *pl = l < na ? (have_cp ? V[l] : uv + 2 * vert[l]) : uv + 2 * idx[a];
-                    const double *pr = r < na ? (have_cp ? V[r] : uv + 2 * vert[r]) : uv + 2 * idx[b];
-                    if (hypot(pr[0] - pl[0], pr[1] - pl[1]) / len >=
-                        COLLAPSE * hypot(fr->uv[0] - fl->uv[0], fr->uv[1] - fl->uv[1]) / tl)
-                        continue;
-                    if (l >= na) /* the anchor stays */
-                        wq = act[r];
-                    else if (r >= na || fabs(tturn[fl->index]) <= fabs(tturn[fr->index]))
-                        wq = act[l];
-                    else
-                        wq = act[r];
-                }
-                if (wq == SIZE_MAX)
-                    break;
-                dropped[wq] = 1;
-                if (have_cp) { /* the fitted polygon and the polyline less the dropped vertex */
-                    size_t o = 0;
-                    for (size_t q = 0; q < na; q++)
-                        if (act[q] != wq) {
-                            memcpy(V[o], V[q], sizeof V[0]);
-                            vert[o++] = vert[q];
+                for (int round = 0; round < (int)k && na > 0; round++) {
+                    na = 0;
+                    for (size_t q = 0; q < k; q++)
+                        if (!dropped[q]) {
+                            act[na] = q;
+                            phi[na] = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT) / tl;
+                            na++;
                         }
+                    /* after a vertex was dropped from a good control polygon, the last
+                     * polyline less that vertex stands (see below); else the best polyline */
+                    if (!(round > 0 && have_cp) && polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
+                        break;
+                    ok = 1;
+                    /* the control polygon, from two starts (the better fit kept): the
+                     * polyline's vertices, and the contour points where the template's
+                     * proportions put them */
+                    double W[32][2];
+                    for (size_t q = 0; q < na; q++) {
+                        size_t iq = at_arc(cum, n, P, s0 + phi[q] * len);
+                        W[q][0] = uv[2 * iq];
+                        W[q][1] = uv[2 * iq + 1];
+                    }
+                    /* after a vertex was dropped, the last fit less that vertex is the start */
+                    if (!(round > 0 && have_cp))
+                        for (size_t q = 0; q < na; q++) {
+                            V[q][0] = uv[2 * vert[q]];
+                            V[q][1] = uv[2 * vert[q] + 1];
+                        }
+                    /* (one corner between two ends, a wheel arch's top, is no polygon) */
+                    double rv = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, V) : -1;
+                    /* (the second start only when the first fits no better than a few px in a
+                     * thousand of the stretch) */
+                    double rw = na >= 2 && !(rv >= 0 && rv < 1.5e-3 * len)
+                                    ? corner_polygon_fit(uv, cum, n, P, s0, len, na, W)
+                                    : -1;
+                    if (rw >= 0 && (rv < 0 || rw < rv)) {
+                        rv = rw;
+                        memcpy(V, W, na * sizeof V[0]);
+                    }
+                    have_cp = rv >= 0 && rv < 0.01 * len;
+                    for (size_t q = 0, jprev = 0; q < na && have_cp; q++) {
+                        /* a vertex far off the stretch (or, on the second pass, after a
+                         * vertex was dropped, one nearer an earlier place on it than the
+                         * vertex before): a fit gone astray */
+                        double bd = INFINITY;
+                        size_t bj = 0;
+                        for (size_t j = 0; j <= 240; j++) {
+                            size_t ij = at_arc(cum, n, P, s0 + len * (double)j / 240.0);
+                            double dj = hypot(uv[2 * ij] - V[q][0], uv[2 * ij + 1] - V[q][1]);
+                            if (dj < bd) {
+                                bd = dj;
+                                bj = j;
+                            }
+                        }
+                        if (bd > 0.25 * len || (strict && round > 0 && bj < jprev))
+                            have_cp = 0;
+                        jprev = bj;
+                    }
+                    /* each vertex's turn against the template's sense: the control
+                     * polygon's, or the polyline's when the fit failed */
+                    double worst = 0;
+                    size_t wq = SIZE_MAX;
+                    for (size_t q = 0; q < na; q++) {
+                        const double *pa, *pv, *pb;
+                        if (have_cp) {
+                            pa = q ? V[q - 1] : uv + 2 * idx[a];
+                            pv = V[q];
+                            pb = q + 1 < na ? V[q + 1] : uv + 2 * idx[b];
+                        } else {
+                            pa = uv + 2 * (q ? vert[q - 1] : idx[a]);
+                            pv = uv + 2 * vert[q];
+                            pb = uv + 2 * (q + 1 < na ? vert[q + 1] : idx[b]);
+                        }
+                        double tp = corner_turn(pa, pv, pb);
+                        double tt = tturn[prof->features[(a + 1 + act[q]) % F].index];
+                        if (against(tp, tt) && fabs(tp) > worst) {
+                            worst = fabs(tp);
+                            wq = act[q];
+                        }
+                    }
+                    /* two codes on one spot: a fit that slid a vertex onto its neighbour (the
+                     * polygon then has a corner fewer than it claims, and the morph squeezes
+                     * the template's panel between them to nothing: the Tesla's roof_front on
+                     * its windscreen's base, 542 elements past an error limit). Two codes
+                     * closer, for the stretch, than COLLAPSE of what the template has them:
+                     * the one of the two that turns less in the template goes by arc length
+                     * (an anchor stays) */
+                    for (size_t r = 0; r <= na && wq == SIZE_MAX; r++) { /* the pair r - 1, r; -1 and na: the anchors */
+                        const size_t l = r - 1;
+                        if (l >= na && r >= na)
+                            break; /* no code between the anchors */
+                        const mc_feature *fl = l < na ? &prof->features[(a + 1 + act[l]) % F] : &prof->features[a];
+                        const mc_feature *fr = r < na ? &prof->features[(a + 1 + act[r]) % F] : &prof->features[b];
+                        const double *pl = l < na ? (have_cp ? V[l] : uv + 2 * vert[l]) : uv + 2 * idx[a];
+                        const double *pr = r < na ? (have_cp ? V[r] : uv + 2 * vert[r]) : uv + 2 * idx[b];
+                        if (hypot(pr[0] - pl[0], pr[1] - pl[1]) / len >=
+                            COLLAPSE * hypot(fr->uv[0] - fl->uv[0], fr->uv[1] - fl->uv[1]) / tl)
+                            continue;
+                        if (l >= na) /* the anchor stays */
+                            wq = act[r];
+                        else if (r >= na || fabs(tturn[fl->index]) <= fabs(tturn[fr->index]))
+                            wq = act[l];
+                        else
+                            wq = act[r];
+                    }
+                    if (wq == SIZE_MAX)
+                        break;
+                    dropped[wq] = 1;
+                    if (have_cp) { /* the fitted polygon and the polyline less the dropped vertex */
+                        size_t o = 0;
+                        for (size_t q = 0; q < na; q++)
+                            if (act[q] != wq) {
+                                memcpy(V[o], V[q], sizeof V[0]);
+                                vert[o++] = vert[q];
+                            }
+                    }
+                }
+                if (!strict && !(ok && na >= 2 && na < k && !have_cp))
+                    break;
+                if (strict && !(ok && have_cp)) {
+                    memcpy(act, act0, sizeof act);
+                    memcpy(vert, vert0, sizeof vert);
+                    memcpy(dropped, dropped0, sizeof dropped);
+                    memcpy(V, V0, sizeof V);
+                    na = na0;
+                    ok = ok0;
+                    have_cp = cp0;
                 }
             }
             if (!ok)
