@@ -1742,6 +1742,118 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
     return cnt;
 }
 
+/* The walk that drop_spikes and fill_tinted_notches share: over the closed contour xy
+ * (n points; the run never wraps past the last point), from each point on its upper half
+ * the longest run of 2 to run_max points that judge takes (given the first point after
+ * the run, j, and m, the count kept so far: xy[m - 1] is the point before the run, and
+ * the points before it are those kept) gives way to the chord from the point before it to
+ * the point after, points about spacing apart. Returns the new count. */
+typedef int (*run_judge)(const double *xy, size_t i, size_t j, size_t m, void *ctx);
+
+static size_t replace_runs(double *xy, size_t n, size_t run_max, double spacing, run_judge judge, void *ctx)
+{
+    const double ymid = y_middle(xy, n);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        xy[2 * m] = xy[2 * i];
+        xy[2 * m + 1] = xy[2 * i + 1];
+        m++;
+        for (size_t L = run_max; L >= 2 && xy[2 * i + 1] < ymid; L--) {
+            size_t j = i + L + 1;
+            if (j >= n || !judge(xy, i, j, m, ctx))
+                continue;
+            const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1]; /* i's copy: the chord may write over i */
+            const double c = hypot(xy[2 * j] - x0, xy[2 * j + 1] - y0), ux = (xy[2 * j] - x0) / c,
+                         uy = (xy[2 * j + 1] - y0) / c;
+            int segs = (int)(c / spacing);
+            for (int q = 1; q < segs && m < j; q++) {
+                xy[2 * m] = x0 + ux * c * q / segs;
+                xy[2 * m + 1] = y0 + uy * c * q / segs;
+                m++;
+            }
+            i = j - 1; /* on from j */
+            break;
+        }
+    }
+    return m;
+}
+
+/* Fills tinted notches: a short run of points (2 to 8) on the upper half of the outline
+ * whose apex lies 1.6 px or more inside the chord from the point before it to the point
+ * after, and 0.3 times the chord or more (none of the run more than 0.5 px out past it;
+ * the chord faces up). Such a notch where the frame halfway from the apex to the chord
+ * still carries the body's tint is a band's lower edge that the contour dropped to for a
+ * few points, not the outline (sedan 1066's deck: 3 points 3.1 px in between two stretches
+ * on the outline). The tint: the chroma there (on the frame ch, ox, oy: xy's origin in it,
+ * 7 px along the chord), projected on the difference between the body's chroma 2 to 3 px
+ * in from the apex and the backdrop's 4 to 6 px out past the chord (6/255 or more apart),
+ * is 0.5 or more. A notch into the backdrop, the outline's own, has the backdrop's chroma
+ * there. The chord takes the run's place, points about spacing apart. Returns the new
+ * count. */
+typedef struct {
+    const mc_plane *ch;
+    int nc;
+    double ox, oy, orient;
+} notch_ctx;
+
+static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vctx)
+{
+    const double H_MIN = 1.6, RATIO = 0.3, OUT_TOL = 0.5;
+    const float CHROMA_MIN = 6.0f / 255, TINT = 0.5f;
+    const notch_ctx *k_ = vctx;
+    const mc_plane *ch = k_->ch;
+    const int nc = k_->nc;
+    const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1];
+    double ux = xy[2 * j] - x0, uy = xy[2 * j + 1] - y0, c = hypot(ux, uy);
+    if (c < 0.5)
+        return 0;
+    ux /= c;
+    uy /= c;
+    const double nx = k_->orient * uy, ny = -k_->orient * ux; /* the chord's outward normal */
+    if (ny > -0.5)
+        return 0;
+    double hmax = 0, hmin = 0; /* inward of the chord */
+    size_t ap = i;
+    for (size_t q = i + 1; q < j; q++) {
+        double h = -((xy[2 * q] - x0) * nx + (xy[2 * q + 1] - y0) * ny);
+        if (h > hmax) {
+            hmax = h;
+            ap = q;
+        }
+        hmin = fmin(hmin, h);
+    }
+    if (hmax < H_MIN || hmax < RATIO * c || hmin < -OUT_TOL)
+        return 0;
+    const double ax = xy[2 * ap] + k_->ox, ay = xy[2 * ap + 1] + k_->oy;
+    float cm[4], co[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0}, cs[4], l, dd = 0, v = 0;
+    chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, 0.5 * hmax, cm, &l);
+    for (int s = 2; s <= 3; s++) {
+        chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, -s, cs, &l);
+        for (int k = 0; k < nc; k++)
+            co[k] += cs[k] / 2;
+    }
+    for (int s = 4; s <= 6; s++) {
+        chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, hmax + s, cs, &l);
+        for (int k = 0; k < nc; k++)
+            cb[k] += cs[k] / 3;
+    }
+    for (int k = 0; k < nc; k++) {
+        const float d = co[k] - cb[k];
+        dd += d * d;
+        v += (cm[k] - cb[k]) * d;
+    }
+    return sqrtf(dd) >= CHROMA_MIN && v >= TINT * dd;
+}
+
+static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy,
+                                  double spacing)
+{
+    if (n < 32 || nc < 3)
+        return n;
+    notch_ctx ctx = {ch, nc, ox, oy, orientation(xy, n)};
+    return replace_runs(xy, n, 8, spacing, tinted_notch, &ctx);
+}
+
 /* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
  * took out over the backdrop and back (a JPEG block's chroma bleeding past a grey top:
  * sedan 426's nose, 505's tail). A run is one where, off the chord from the point before
@@ -1764,108 +1876,105 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
  * The longest such run from a point goes; the chord takes its place, points about
  * spacing apart. Only over the upper half of the outline: below, beyond a tyre's foot
  * lies its shadow, no backdrop. Returns the new count. */
-static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing,
-                          const unsigned char *moved, size_t run_max, double h_lo, double h_hi)
+typedef struct {
+    const mc_plane *ch;
+    int nc;
+    double ox, oy, orient, h_lo, h_hi;
+    const unsigned char *moved;
+    size_t n;
+} spike_ctx;
+
+static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
     const size_t FLANK = 5;
     const double SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966, WEDGE = 0.25;
     const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
-    if (n < 32)
-        return n;
-    const double orient = orientation(xy, n), ymid = y_middle(xy, n);
-    size_t m = 0;
-    for (size_t i = 0; i < n; i++) {
-        xy[2 * m] = xy[2 * i];
-        xy[2 * m + 1] = xy[2 * i + 1];
-        m++;
-        for (size_t L = run_max; L >= 2 && xy[2 * i + 1] < ymid; L--) {
-            size_t j = i + L + 1;
-            if (j >= n)
-                continue;
-            double ux = xy[2 * j] - xy[2 * i], uy = xy[2 * j + 1] - xy[2 * i + 1], c = hypot(ux, uy);
-            if (c < 0.5)
-                continue;
-            ux /= c;
-            uy /= c;
-            double nx = orient * uy, ny = -orient * ux, hmax = 0, hmin = 0;
-            size_t ap = i;
-            for (size_t q = i + 1; q < j; q++) {
-                double h = (xy[2 * q] - xy[2 * i]) * nx + (xy[2 * q + 1] - xy[2 * i + 1]) * ny;
-                if (h > hmax) {
-                    hmax = h;
-                    ap = q;
-                }
-                hmin = fmin(hmin, h);
-            }
-            if (hmax < h_lo || hmax > h_hi || hmax < BULGE_RATIO * c || hmin < -0.5)
-                continue;
-            /* the flanks: the 5 points before the run (those already kept, i's copy last, or
-             * the tail's at the start) and the 5 after it */
-            const int flanks = j + FLANK < n;
-            const double *pi = xy + 2 * (m - 1), *pj = xy + 2 * j, *pa = xy + 2 * ap;
-            double bx = 0, by = 0, fx = 0, fy = 0, bl = 0, fl = 0;
-            if (flanks) {
-                const double *pb = m > FLANK ? xy + 2 * (m - 1 - FLANK) : xy + 2 * ((i + n - FLANK) % n);
-                bx = pi[0] - pb[0];
-                by = pi[1] - pb[1];
-                fx = pj[2 * FLANK] - pj[0];
-                fy = pj[2 * FLANK + 1] - pj[1];
-                bl = hypot(bx, by);
-                fl = hypot(fx, fy);
-            }
-            if (hmax >= SPIKE_RATIO * c) { /* a spike: out past both flanks' lines */
-                if (flanks && bl > 0 && fl > 0 &&
-                    fmin(orient * ((pa[0] - pi[0]) * by - (pa[1] - pi[1]) * bx) / bl,
-                         orient * ((pa[0] - pj[0]) * fy - (pa[1] - pj[1]) * fx) / fl) < WEDGE * hmax)
-                    continue;
-            } else { /* a bulge: on a straight flank, not the band's chroma */
-                int mv = !moved || !flanks || bl <= 0 || fl <= 0 || (bx * ux + by * uy) < FLANK_COS * bl ||
-                         (fx * ux + fy * uy) < FLANK_COS * fl;
-                for (size_t q = i; q <= j && !mv; q++)
-                    mv = moved[q];
-                if (mv)
-                    continue;
-            }
-            float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4], lone[7], li = 0, lb = 0, d2 = 0;
-            const double ax = xy[2 * ap] + ox, ay = xy[2 * ap + 1] + oy;
-            for (int t = -3; t <= 3; t++) {
-                colour_at(ch, nc, ax - nx + t * ux, ay - ny + t * uy, cc);
-                lone[t + 3] = 0;
-                for (int k = 0; k < nc; k++) {
-                    cin[k] += cc[k] / 7;
-                    lone[t + 3] += cc[k] / (float)nc;
-                }
-                for (int s = 4; s <= 6; s++) {
-                    colour_at(ch, nc, ax + s * nx + t * ux, ay + s * ny + t * uy, cc);
-                    for (int k = 0; k < nc; k++)
-                        cout[k] += cc[k] / 21;
-                }
-            }
-            for (int k = 0; k < nc; k++) {
-                li += cin[k] / (float)nc;
-                lb += cout[k] / (float)nc;
-            }
-            for (int k = 0; k < nc; k++) {
-                float dk = (cin[k] - li) - (cout[k] - lb);
-                d2 += dk * dk;
-            }
-            int thin = 0; /* a thin post under the apex, one sample or two */
-            for (int t = 0; t < 7; t++)
-                thin |= fabsf(lone[t] - lb) >= LONE_TOL;
-            if (fabsf(li - lb) >= LUMA_TOL || sqrtf(d2) >= CHROMA_TOL || thin)
-                continue;
-            int segs = (int)(c / spacing);
-            const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1]; /* i's copy: the chord may write over i */
-            for (int q = 1; q < segs && m < j; q++) {
-                xy[2 * m] = x0 + ux * c * q / segs;
-                xy[2 * m + 1] = y0 + uy * c * q / segs;
-                m++;
-            }
-            i = j - 1; /* on from j */
-            break;
+    const spike_ctx *k_ = vctx;
+    const mc_plane *ch = k_->ch;
+    const int nc = k_->nc;
+    const double orient = k_->orient;
+    const size_t n = k_->n;
+    const unsigned char *moved = k_->moved;
+    double ux = xy[2 * j] - xy[2 * i], uy = xy[2 * j + 1] - xy[2 * i + 1], c = hypot(ux, uy);
+    if (c < 0.5)
+        return 0;
+    ux /= c;
+    uy /= c;
+    double nx = orient * uy, ny = -orient * ux, hmax = 0, hmin = 0;
+    size_t ap = i;
+    for (size_t q = i + 1; q < j; q++) {
+        double h = (xy[2 * q] - xy[2 * i]) * nx + (xy[2 * q + 1] - xy[2 * i + 1]) * ny;
+        if (h > hmax) {
+            hmax = h;
+            ap = q;
+        }
+        hmin = fmin(hmin, h);
+    }
+    if (hmax < k_->h_lo || hmax > k_->h_hi || hmax < BULGE_RATIO * c || hmin < -0.5)
+        return 0;
+    /* the flanks: the 5 points before the run (those already kept, i's copy last, or
+     * the tail's at the start) and the 5 after it */
+    const int flanks = j + FLANK < n;
+    const double *pi = xy + 2 * (m - 1), *pj = xy + 2 * j, *pa = xy + 2 * ap;
+    double bx = 0, by = 0, fx = 0, fy = 0, bl = 0, fl = 0;
+    if (flanks) {
+        const double *pb = m > FLANK ? xy + 2 * (m - 1 - FLANK) : xy + 2 * ((i + n - FLANK) % n);
+        bx = pi[0] - pb[0];
+        by = pi[1] - pb[1];
+        fx = pj[2 * FLANK] - pj[0];
+        fy = pj[2 * FLANK + 1] - pj[1];
+        bl = hypot(bx, by);
+        fl = hypot(fx, fy);
+    }
+    if (hmax >= SPIKE_RATIO * c) { /* a spike: out past both flanks' lines */
+        if (flanks && bl > 0 && fl > 0 &&
+            fmin(orient * ((pa[0] - pi[0]) * by - (pa[1] - pi[1]) * bx) / bl,
+                 orient * ((pa[0] - pj[0]) * fy - (pa[1] - pj[1]) * fx) / fl) < WEDGE * hmax)
+            return 0;
+    } else { /* a bulge: on a straight flank, not the band's chroma */
+        int mv = !moved || !flanks || bl <= 0 || fl <= 0 || (bx * ux + by * uy) < FLANK_COS * bl ||
+                 (fx * ux + fy * uy) < FLANK_COS * fl;
+        for (size_t q = i; q <= j && !mv; q++)
+            mv = moved[q];
+        if (mv)
+            return 0;
+    }
+    float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4], lone[7], li = 0, lb = 0, d2 = 0;
+    const double ax = xy[2 * ap] + k_->ox, ay = xy[2 * ap + 1] + k_->oy;
+    for (int t = -3; t <= 3; t++) {
+        colour_at(ch, nc, ax - nx + t * ux, ay - ny + t * uy, cc);
+        lone[t + 3] = 0;
+        for (int k = 0; k < nc; k++) {
+            cin[k] += cc[k] / 7;
+            lone[t + 3] += cc[k] / (float)nc;
+        }
+        for (int s = 4; s <= 6; s++) {
+            colour_at(ch, nc, ax + s * nx + t * ux, ay + s * ny + t * uy, cc);
+            for (int k = 0; k < nc; k++)
+                cout[k] += cc[k] / 21;
         }
     }
-    return m;
+    for (int k = 0; k < nc; k++) {
+        li += cin[k] / (float)nc;
+        lb += cout[k] / (float)nc;
+    }
+    for (int k = 0; k < nc; k++) {
+        float dk = (cin[k] - li) - (cout[k] - lb);
+        d2 += dk * dk;
+    }
+    int thin = 0; /* a thin post under the apex, one sample or two */
+    for (int t = 0; t < 7; t++)
+        thin |= fabsf(lone[t] - lb) >= LONE_TOL;
+    return fabsf(li - lb) < LUMA_TOL && sqrtf(d2) < CHROMA_TOL && !thin;
+}
+
+static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing,
+                          const unsigned char *moved, size_t run_max, double h_lo, double h_hi)
+{
+    if (n < 32)
+        return n;
+    spike_ctx ctx = {ch, nc, ox, oy, orientation(xy, n), h_lo, h_hi, moved, n};
+    return replace_runs(xy, n, run_max, spacing, spike_run, &ctx);
 }
 
 /* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
@@ -3121,6 +3230,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
                 /* and a bridge's curve bowed out over the backdrop goes back in onto a tint */
                 out->chroma_retreated = retreat_to_chroma(res, nr, ch, nc, rx0, ry0);
+                nr = fill_tinted_notches(res, nr, ch, nc, rx0, ry0, p.spacing_px);
                 nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
                 free(moved);
             }

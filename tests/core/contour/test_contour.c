@@ -337,6 +337,19 @@ static void band_excursions(void **state)
     grey_cases("band excursions", cases, 2, 0);
 }
 
+/* A notch of a few points where the contour dropped to a band's lower edge between two
+ * stretches on the outline, the band still of the body's tint (sedan 1066's deck, 3.12
+ * -> 1.32 px: the chord takes its place). And three frames that the band's chroma reach
+ * (coupe 527 with a contact shadow) and the outer reading (SUV 933, coupe 709 with a
+ * contact shadow) had mended, where the nearest ridge's reading with its notches filled
+ * now wins (2.17 -> 1.65, 2.08 -> 2.11 and 1.96 -> 1.38 px). */
+static void tinted_notches(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 1066, 0}, {3, 527, 1}, {2, 933, 0}, {3, 709, 1}};
+    grey_cases("tinted notches", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 /* The chroma snap under a sliver, run by run: a run that the polish kept within 2.5 px
  * of the chroma's half-crossing stays where the polish put it (coupe 536 with a contact
  * shadow, 3.7 px before: on its slanted tail the half-crossing lies out from the
@@ -358,13 +371,14 @@ static void chroma_snap_runs(void **state)
 
 /* Grey coupes whose contour lay on the band's lower edge, 4 px inside, where the band
  * meets the sloping tail at the backdrop's brightness: the band's chroma takes them out
- * to the outline (coupe 516 4.04 -> 2.33 px, 518 with a contact shadow 4.17 -> 1.98,
- * 527 with a contact shadow 3.26 -> 2.17), and one whose band is only faintly off the
- * backdrop's chroma but brighter than it (coupe 530 4.30 -> 2.59). */
+ * to the outline (coupe 516 4.04 -> 2.33 px, 518 with a contact shadow 4.17 -> 1.98;
+ * 527 with a contact shadow, 3.26 -> 2.17, is now mended by the tinted notches'
+ * reading, see tinted_notches), and one whose band is only faintly off the backdrop's
+ * chroma but brighter than it (coupe 530 4.30 -> 2.59). */
 static void chroma_band_reach(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 527, 1}, {3, 530, 0}};
+    static const int cases[][3] = {{3, 516, 0}, {3, 516, 1}, {3, 518, 0}, {3, 518, 1}, {3, 530, 0}};
     grey_cases("chroma band reach", cases, (int)(sizeof cases / sizeof cases[0]), WANT_CHROMA);
 }
 
@@ -405,14 +419,15 @@ static void bridge_ends(void **state)
 
 /* Grey bodies whose highlight band's edge, a few px inside, is nearer the snake and
  * stronger than the faint outline above it, so the nearest-ridge polish took the band's
- * edge (sedan 633's deck, 10.78 px before; SUV 933 5.12; coupes 938 5.21, 1013 with a
- * contact shadow 5.46, 1016 with one 4.48, 709 with one 4.81, 439 with one 3.05): the
- * contour of the outermost ridges on the top has the larger area and wins. */
+ * edge (sedan 633's deck, 10.78 px before; coupes 938 5.21, 1013 with a contact shadow
+ * 5.46, 1016 with one 4.48, 439 with one 3.05): the contour of the outermost ridges on
+ * the top has the larger area and wins. (SUV 933, 5.12 px, and coupe 709 with a contact
+ * shadow, 4.81, are now mended by the nearest ridge's reading with its tinted notches
+ * filled, see tinted_notches.) */
 static void outer_reading(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 633, 0},  {2, 933, 0},  {3, 938, 0}, {3, 1013, 1},
-                                   {3, 1016, 1}, {3, 709, 1}, {3, 439, 1}};
+    static const int cases[][3] = {{0, 633, 0}, {3, 938, 0}, {3, 1013, 1}, {3, 1016, 1}, {3, 439, 1}};
     grey_cases("the outer reading", cases, (int)(sizeof cases / sizeof cases[0]), WANT_OUTER);
 }
 
@@ -671,6 +686,7 @@ int main(void)
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(deck_ends),                   cmocka_unit_test(bridges_off_backdrop),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
+        cmocka_unit_test(tinted_notches),
         cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
         cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
         cmocka_unit_test(polish_outer_ridge),          cmocka_unit_test(bad_frames)};
