@@ -599,14 +599,18 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
              * concave corner at the deck) takes a vertex of the wrong sense: it is left
              * out, the rest fitted again, and it goes by arc length between its
              * neighbours */
-            size_t act[32], na = k, vert[32];
+            /* a pass's result: the kept codes (act, na of them), their vertices (vert:
+             * contour indices; V: the control polygon's, have_cp: it fits), the dropped
+             * codes */
+            struct {
+                size_t act[32], na, vert[32];
+                int dropped[32], ok, have_cp;
+                double V[32][2];
+            } ps = {.na = k}, first;
             double phi[32];
-            int dropped[32] = {0};
             double t0 = tcum[prof->features[a].index], tl = fmod(tcum[prof->features[b].index] - t0 + 2 * PT, PT);
             if (tl <= 0)
                 tl = PT;
-            int ok = 0, have_cp = 0;
-            double V[32][2];
             /* A pass that ends without a control polygon that fits, two corners or more
              * kept and some dropped, has lost its way: it dropped corners on the word of
              * a polygon gone astray (on the Bronco, a boxy truck, a 6-vertex polygon
@@ -614,63 +618,53 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
              * the roof's codes slid along it). It is run again, each fit after the first
              * also held to its vertices' order along the stretch, and the second pass
              * stands when it ends on a polygon that fits. */
-            size_t act0[32], vert0[32], na0 = 0;
-            int dropped0[32], ok0 = 0, cp0 = 0;
-            double V0[32][2];
             for (int strict = 0; strict < 2; strict++) {
-                if (strict) { /* the first pass's result, should the second do no better */
-                    memcpy(act0, act, sizeof act);
-                    memcpy(vert0, vert, sizeof vert);
-                    memcpy(dropped0, dropped, sizeof dropped);
-                    memcpy(V0, V, sizeof V);
-                    na0 = na;
-                    ok0 = ok;
-                    cp0 = have_cp;
-                    na = k;
-                    memset(dropped, 0, sizeof dropped);
-                    ok = have_cp = 0;
+                if (strict) { /* the first pass's result stands, should the second do no better */
+                    first = ps;
+                    memset(&ps, 0, sizeof ps);
+                    ps.na = k;
                 }
-                for (int round = 0; round < (int)k && na > 0; round++) {
-                    na = 0;
+                for (int round = 0; round < (int)k && ps.na > 0; round++) {
+                    ps.na = 0;
                     for (size_t q = 0; q < k; q++)
-                        if (!dropped[q]) {
-                            act[na] = q;
-                            phi[na] = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT) / tl;
-                            na++;
+                        if (!ps.dropped[q]) {
+                            ps.act[ps.na] = q;
+                            phi[ps.na] = fmod(tcum[prof->features[(a + 1 + q) % F].index] - t0 + 2 * PT, PT) / tl;
+                            ps.na++;
                         }
                     /* after a vertex was dropped from a good control polygon, the last
                      * polyline less that vertex stands (see below); else the best polyline */
-                    if (!(round > 0 && have_cp) && polyline_fit(uv, cum, n, P, s0, len, na, phi, vert))
+                    if (!(round > 0 && ps.have_cp) && polyline_fit(uv, cum, n, P, s0, len, ps.na, phi, ps.vert))
                         break;
-                    ok = 1;
+                    ps.ok = 1;
                     /* the control polygon, from two starts (the better fit kept): the
                      * polyline's vertices, and the contour points where the template's
                      * proportions put them */
                     double W[32][2];
-                    for (size_t q = 0; q < na; q++) {
+                    for (size_t q = 0; q < ps.na; q++) {
                         size_t iq = at_arc(cum, n, P, s0 + phi[q] * len);
                         W[q][0] = uv[2 * iq];
                         W[q][1] = uv[2 * iq + 1];
                     }
                     /* after a vertex was dropped, the last fit less that vertex is the start */
-                    if (!(round > 0 && have_cp))
-                        for (size_t q = 0; q < na; q++) {
-                            V[q][0] = uv[2 * vert[q]];
-                            V[q][1] = uv[2 * vert[q] + 1];
+                    if (!(round > 0 && ps.have_cp))
+                        for (size_t q = 0; q < ps.na; q++) {
+                            ps.V[q][0] = uv[2 * ps.vert[q]];
+                            ps.V[q][1] = uv[2 * ps.vert[q] + 1];
                         }
                     /* (one corner between two ends, a wheel arch's top, is no polygon) */
-                    double rv = na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, na, V) : -1;
+                    double rv = ps.na >= 2 ? corner_polygon_fit(uv, cum, n, P, s0, len, ps.na, ps.V) : -1;
                     /* (the second start only when the first fits no better than a few px in a
                      * thousand of the stretch) */
-                    double rw = na >= 2 && !(rv >= 0 && rv < 1.5e-3 * len)
-                                    ? corner_polygon_fit(uv, cum, n, P, s0, len, na, W)
+                    double rw = ps.na >= 2 && !(rv >= 0 && rv < 1.5e-3 * len)
+                                    ? corner_polygon_fit(uv, cum, n, P, s0, len, ps.na, W)
                                     : -1;
                     if (rw >= 0 && (rv < 0 || rw < rv)) {
                         rv = rw;
-                        memcpy(V, W, na * sizeof V[0]);
+                        memcpy(ps.V, W, ps.na * sizeof ps.V[0]);
                     }
-                    have_cp = rv >= 0 && rv < 0.01 * len;
-                    for (size_t q = 0, jprev = 0; q < na && have_cp; q++) {
+                    ps.have_cp = rv >= 0 && rv < 0.01 * len;
+                    for (size_t q = 0, jprev = 0; q < ps.na && ps.have_cp; q++) {
                         /* a vertex far off the stretch (or, on the second pass, after a
                          * vertex was dropped, one nearer an earlier place on it than the
                          * vertex before): a fit gone astray */
@@ -678,36 +672,36 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                         size_t bj = 0;
                         for (size_t j = 0; j <= 240; j++) {
                             size_t ij = at_arc(cum, n, P, s0 + len * (double)j / 240.0);
-                            double dj = hypot(uv[2 * ij] - V[q][0], uv[2 * ij + 1] - V[q][1]);
+                            double dj = hypot(uv[2 * ij] - ps.V[q][0], uv[2 * ij + 1] - ps.V[q][1]);
                             if (dj < bd) {
                                 bd = dj;
                                 bj = j;
                             }
                         }
                         if (bd > 0.25 * len || (strict && round > 0 && bj < jprev))
-                            have_cp = 0;
+                            ps.have_cp = 0;
                         jprev = bj;
                     }
                     /* each vertex's turn against the template's sense: the control
                      * polygon's, or the polyline's when the fit failed */
                     double worst = 0;
                     size_t wq = SIZE_MAX;
-                    for (size_t q = 0; q < na; q++) {
+                    for (size_t q = 0; q < ps.na; q++) {
                         const double *pa, *pv, *pb;
-                        if (have_cp) {
-                            pa = q ? V[q - 1] : uv + 2 * idx[a];
-                            pv = V[q];
-                            pb = q + 1 < na ? V[q + 1] : uv + 2 * idx[b];
+                        if (ps.have_cp) {
+                            pa = q ? ps.V[q - 1] : uv + 2 * idx[a];
+                            pv = ps.V[q];
+                            pb = q + 1 < ps.na ? ps.V[q + 1] : uv + 2 * idx[b];
                         } else {
-                            pa = uv + 2 * (q ? vert[q - 1] : idx[a]);
-                            pv = uv + 2 * vert[q];
-                            pb = uv + 2 * (q + 1 < na ? vert[q + 1] : idx[b]);
+                            pa = uv + 2 * (q ? ps.vert[q - 1] : idx[a]);
+                            pv = uv + 2 * ps.vert[q];
+                            pb = uv + 2 * (q + 1 < ps.na ? ps.vert[q + 1] : idx[b]);
                         }
                         double tp = corner_turn(pa, pv, pb);
-                        double tt = tturn[prof->features[(a + 1 + act[q]) % F].index];
+                        double tt = tturn[prof->features[(a + 1 + ps.act[q]) % F].index];
                         if (against(tp, tt) && fabs(tp) > worst) {
                             worst = fabs(tp);
-                            wq = act[q];
+                            wq = ps.act[q];
                         }
                     }
                     /* two codes on one spot: a fit that slid a vertex onto its neighbour (the
@@ -717,65 +711,61 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                      * closer, for the stretch, than COLLAPSE of what the template has them:
                      * the one of the two that turns less in the template goes by arc length
                      * (an anchor stays) */
-                    for (size_t r = 0; r <= na && wq == SIZE_MAX; r++) { /* the pair r - 1, r; -1 and na: the anchors */
+                    /* the pair r - 1, r; -1 and na: the anchors */
+                    for (size_t r = 0; r <= ps.na && wq == SIZE_MAX; r++) {
                         const size_t l = r - 1;
-                        if (l >= na && r >= na)
+                        if (l >= ps.na && r >= ps.na)
                             break; /* no code between the anchors */
-                        const mc_feature *fl = l < na ? &prof->features[(a + 1 + act[l]) % F] : &prof->features[a];
-                        const mc_feature *fr = r < na ? &prof->features[(a + 1 + act[r]) % F] : &prof->features[b];
-                        const double *pl = l < na ? (have_cp ? V[l] : uv + 2 * vert[l]) : uv + 2 * idx[a];
-                        const double *pr = r < na ? (have_cp ? V[r] : uv + 2 * vert[r]) : uv + 2 * idx[b];
+                        const mc_feature *fl =
+                            l < ps.na ? &prof->features[(a + 1 + ps.act[l]) % F] : &prof->features[a];
+                        const mc_feature *fr =
+                            r < ps.na ? &prof->features[(a + 1 + ps.act[r]) % F] : &prof->features[b];
+                        const double *pl = l < ps.na ? (ps.have_cp ? ps.V[l] : uv + 2 * ps.vert[l]) : uv + 2 * idx[a];
+                        const double *pr = r < ps.na ? (ps.have_cp ? ps.V[r] : uv + 2 * ps.vert[r]) : uv + 2 * idx[b];
                         if (hypot(pr[0] - pl[0], pr[1] - pl[1]) / len >=
                             COLLAPSE * hypot(fr->uv[0] - fl->uv[0], fr->uv[1] - fl->uv[1]) / tl)
                             continue;
-                        if (l >= na) /* the anchor stays */
-                            wq = act[r];
-                        else if (r >= na || fabs(tturn[fl->index]) <= fabs(tturn[fr->index]))
-                            wq = act[l];
+                        if (l >= ps.na) /* the anchor stays */
+                            wq = ps.act[r];
+                        else if (r >= ps.na || fabs(tturn[fl->index]) <= fabs(tturn[fr->index]))
+                            wq = ps.act[l];
                         else
-                            wq = act[r];
+                            wq = ps.act[r];
                     }
                     if (wq == SIZE_MAX)
                         break;
-                    dropped[wq] = 1;
-                    if (have_cp) { /* the fitted polygon and the polyline less the dropped vertex */
+                    ps.dropped[wq] = 1;
+                    if (ps.have_cp) { /* the fitted polygon and the polyline less the dropped vertex */
                         size_t o = 0;
-                        for (size_t q = 0; q < na; q++)
-                            if (act[q] != wq) {
-                                memcpy(V[o], V[q], sizeof V[0]);
-                                vert[o++] = vert[q];
+                        for (size_t q = 0; q < ps.na; q++)
+                            if (ps.act[q] != wq) {
+                                memcpy(ps.V[o], ps.V[q], sizeof ps.V[0]);
+                                ps.vert[o++] = ps.vert[q];
                             }
                     }
                 }
-                if (!strict && !(ok && na >= 2 && na < k && !have_cp))
+                if (!strict && !(ps.ok && ps.na >= 2 && ps.na < k && !ps.have_cp))
                     break;
-                if (strict && !(ok && have_cp)) {
-                    memcpy(act, act0, sizeof act);
-                    memcpy(vert, vert0, sizeof vert);
-                    memcpy(dropped, dropped0, sizeof dropped);
-                    memcpy(V, V0, sizeof V);
-                    na = na0;
-                    ok = ok0;
-                    have_cp = cp0;
-                }
+                if (strict && !(ps.ok && ps.have_cp))
+                    ps = first;
             }
-            if (!ok)
+            if (!ps.ok)
                 continue;
-            for (size_t q = 0; q < na; q++)
-                idx[(a + 1 + act[q]) % F] = vert[q];
+            for (size_t q = 0; q < ps.na; q++)
+                idx[(a + 1 + ps.act[q]) % F] = ps.vert[q];
             /* the kept ones: at the half-turn points of the control polygon's rounded
              * corners */
-            if (na > 0 && have_cp) {
+            if (ps.na > 0 && ps.have_cp) {
                 double D[36][2];
                 memcpy(D[0], uv + 2 * idx[a], sizeof D[0]);
                 memcpy(D[1], uv + 2 * idx[a], sizeof D[0]);
-                memcpy(D + 2, V, na * sizeof V[0]);
-                memcpy(D[na + 2], uv + 2 * idx[b], sizeof D[0]);
-                memcpy(D[na + 3], uv + 2 * idx[b], sizeof D[0]);
+                memcpy(D + 2, ps.V, ps.na * sizeof ps.V[0]);
+                memcpy(D[ps.na + 2], uv + 2 * idx[b], sizeof D[0]);
+                memcpy(D[ps.na + 3], uv + 2 * idx[b], sizeof D[0]);
                 size_t hit[32];
                 double prev = -1;
                 int good = 1;
-                for (size_t q = 0; q < na && good; q++) {
+                for (size_t q = 0; q < ps.na && good; q++) {
                     double q0[2], q2[2];
                     const double *c = D[q + 2];
                     bspline_piece((const double (*)[2])D, q + 2, q0, q2);
@@ -796,7 +786,7 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                         pt[dd] = (1 - t) * (1 - t) * q0[dd] + 2 * t * (1 - t) * c[dd] + t * t * q2[dd];
                     /* the nearest contour point of the stretch */
                     double bd = INFINITY, bs = 0;
-                    size_t bi = vert[q];
+                    size_t bi = ps.vert[q];
                     for (int j = 0; j <= 960; j++) {
                         double sj = s0 + len * j / 960.0;
                         size_t ij = at_arc(cum, n, P, sj);
@@ -813,9 +803,9 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                     hit[q] = bi;
                 }
                 if (good)
-                    for (size_t q = 0; q < na; q++) {
-                        idx[(a + 1 + act[q]) % F] = hit[q];
-                        fitted[(a + 1 + act[q]) % F] = 1;
+                    for (size_t q = 0; q < ps.na; q++) {
+                        idx[(a + 1 + ps.act[q]) % F] = hit[q];
+                        fitted[(a + 1 + ps.act[q]) % F] = 1;
                     }
             }
             /* which codes the kept corners are: the dropping above takes out the code
@@ -827,13 +817,13 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
              * in the photo's (as a fraction of the stretch), among the codes of its
              * turn's sense; a labelling no better than the one found by 2 % of the
              * stretch stands */
-            if (na > 0 && na < k) {
+            if (ps.na > 0 && ps.na < k) {
                 double sig[32], tp[32];
-                for (size_t q = 0; q < na; q++) {
-                    size_t f = (a + 1 + act[q]) % F;
+                for (size_t q = 0; q < ps.na; q++) {
+                    size_t f = (a + 1 + ps.act[q]) % F;
                     sig[q] = fmod(cum[idx[f]] - s0 + 2 * P, P) / len;
-                    const double *pa = q ? uv + 2 * idx[(a + 1 + act[q - 1]) % F] : uv + 2 * idx[a];
-                    const double *pb = q + 1 < na ? uv + 2 * idx[(a + 1 + act[q + 1]) % F] : uv + 2 * idx[b];
+                    const double *pa = q ? uv + 2 * idx[(a + 1 + ps.act[q - 1]) % F] : uv + 2 * idx[a];
+                    const double *pb = q + 1 < ps.na ? uv + 2 * idx[(a + 1 + ps.act[q + 1]) % F] : uv + 2 * idx[b];
                     tp[q] = corner_turn(pa, uv + 2 * idx[f], pb);
                 }
                 double cost[33][33];
@@ -842,12 +832,12 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                 for (size_t j = 0; j < k; j++)
                     phik[j] = fmod(tcum[prof->features[(a + 1 + j) % F].index] - t0 + 2 * PT, PT) / tl;
                 /* cost[q][j]: corners 0..q-1 on codes among 0..j-1, corner q-1 on code j-1 */
-                for (size_t q = 0; q <= na; q++)
+                for (size_t q = 0; q <= ps.na; q++)
                     for (size_t j = 0; j <= k; j++)
                         cost[q][j] = INFINITY;
                 for (size_t j = 0; j <= k; j++)
                     cost[0][j] = 0;
-                for (size_t q = 1; q <= na; q++)
+                for (size_t q = 1; q <= ps.na; q++)
                     for (size_t j = q; j <= k; j++) {
                         double tt = tturn[prof->features[(a + j) % F].index];
                         if (against(tp[q - 1], tt))
@@ -860,27 +850,27 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
                             }
                     }
                 double now = 0;
-                for (size_t q = 0; q < na; q++)
-                    now += fabs(phik[act[q]] - sig[q]);
+                for (size_t q = 0; q < ps.na; q++)
+                    now += fabs(phik[ps.act[q]] - sig[q]);
                 size_t bj = 0;
-                for (size_t j = na; j <= k; j++)
-                    if (!bj || cost[na][j] < cost[na][bj])
+                for (size_t j = ps.na; j <= k; j++)
+                    if (!bj || cost[ps.na][j] < cost[ps.na][bj])
                         bj = j;
-                if (bj && cost[na][bj] < now - 0.02) {
+                if (bj && cost[ps.na][bj] < now - 0.02) {
                     size_t lab[32], hitf[32];
                     int fit_of[32];
-                    for (size_t q = na, j = bj; q > 0; j = from[q][j], q--)
+                    for (size_t q = ps.na, j = bj; q > 0; j = from[q][j], q--)
                         lab[q - 1] = j - 1;
-                    for (size_t q = 0; q < na; q++) {
-                        hitf[q] = idx[(a + 1 + act[q]) % F];
-                        fit_of[q] = fitted[(a + 1 + act[q]) % F];
-                        fitted[(a + 1 + act[q]) % F] = 0;
+                    for (size_t q = 0; q < ps.na; q++) {
+                        hitf[q] = idx[(a + 1 + ps.act[q]) % F];
+                        fit_of[q] = fitted[(a + 1 + ps.act[q]) % F];
+                        fitted[(a + 1 + ps.act[q]) % F] = 0;
                     }
                     for (size_t j = 0; j < k; j++)
-                        dropped[j] = 1;
-                    for (size_t q = 0; q < na; q++) {
-                        act[q] = lab[q];
-                        dropped[lab[q]] = 0;
+                        ps.dropped[j] = 1;
+                    for (size_t q = 0; q < ps.na; q++) {
+                        ps.act[q] = lab[q];
+                        ps.dropped[lab[q]] = 0;
                         idx[(a + 1 + lab[q]) % F] = hitf[q];
                         fitted[(a + 1 + lab[q]) % F] = fit_of[q];
                     }
@@ -888,12 +878,12 @@ mc_status mc_features_assign(const mc_template_profile *prof, const double *xy, 
             }
             /* the dropped ones: by arc length between their kept neighbours */
             for (size_t q = 0; q < k; q++) {
-                if (!dropped[q])
+                if (!ps.dropped[q])
                     continue;
                 long pq = (long)q - 1, nq = (long)q + 1;
-                while (pq >= 0 && dropped[pq])
+                while (pq >= 0 && ps.dropped[pq])
                     pq--;
-                while (nq < (long)k && dropped[nq])
+                while (nq < (long)k && ps.dropped[nq])
                     nq++;
                 size_t fa = pq >= 0 ? (a + 1 + (size_t)pq) % F : a, fb = nq < (long)k ? (a + 1 + (size_t)nq) % F : b;
                 double ta = tcum[prof->features[fa].index], tb = tcum[prof->features[fb].index],
