@@ -2295,9 +2295,85 @@ typedef struct {
  * the tail's corner). A bridge so chosen beats any other. A cut-out's alpha has no
  * band at the backdrop's brightness, and there the most outward chord went over a
  * roof's fin from the roof on both sides (the Defender's photograph).
+ * A bridge whose curve is an S with its outward lobe over the backdrop of the frame ch
+ * (nch planes, xy's origin in it ox, oy; NULL: no frame) is held to its chord there
+ * (lobe_over_backdrop).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
+/* The bridge's cubic Hermite from (ix, iy) to (jx, jy), end tangents bT (x, y at i, then
+ * at j), at u in [0, 1]. */
+static void hermite_at(double ix, double iy, double jx, double jy, const double *bT, double u, double *x, double *y)
+{
+    const double u2 = u * u, u3 = u2 * u;
+    *x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
+    *y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+}
+
+/* Whether a bridge's curve is an S whose outward lobe lies over the backdrop. Where both
+ * end tangents turn the same way off the chord, the curve crosses it: one lobe inside,
+ * one outside. Where the outline lies inside the chord, the outward lobe goes out over
+ * the backdrop (sedan 1106 with a contact shadow: 2.6 px past the chord, the outline 1 px
+ * inside it, 3.68 px in all); where the outline bulges out along the lobe, the lobe is
+ * right (sedans 607 and 809 with a contact shadow: held to the chord, they went from 2.28
+ * and 2.12 to 2.97 and 2.81 px). The band between may be at the backdrop's brightness in
+ * both, so the frame decides: the lobe's middle (half way from the chord to its apex, 0.5
+ * px out or more) against the backdrop 4 to 6 px beyond the apex, each averaged over 7 px
+ * along the chord, under 1.5/255 apart in every channel (607's band is 3-4/255 brighter
+ * there, 1106's backdrop is within 1/255). The frame ch (nc planes; NULL: never), xy's
+ * origin in it ox, oy; sg the outline's orientation. */
+static int lobe_over_backdrop(const mc_plane *ch, int nc, double ox, double oy, double ix, double iy, double jx,
+                              double jy, const double *bT, double sg)
+{
+    const double L = hypot(jx - ix, jy - iy);
+    if (!ch || L <= 0)
+        return 0;
+    const double cx = (jx - ix) / L, cy = (jy - iy) / L;
+    if (!((cx * bT[1] - cy * bT[0]) * (cx * bT[3] - cy * bT[2]) > 0))
+        return 0; /* no S */
+    double best = 0, hx = 0, hy = 0;
+    for (int s = 1; s < 64; s++) {
+        double x, y;
+        hermite_at(ix, iy, jx, jy, bT, s / 64.0, &x, &y);
+        double o = -sg * (cx * (y - iy) - cy * (x - ix)); /* out past the chord */
+        if (o > best) {
+            best = o;
+            hx = x;
+            hy = y;
+        }
+    }
+    if (best < 0.5)
+        return 0;
+    const double nx = sg * cy, ny = -sg * cx; /* outward */
+    float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4];
+    for (int t = -3; t <= 3; t++) {
+        colour_at(ch, nc, ox + hx - 0.5 * best * nx + t * cx, oy + hy - 0.5 * best * ny + t * cy, cc);
+        for (int k = 0; k < nc; k++)
+            cin[k] += cc[k] / 7;
+        for (int q = 4; q <= 6; q++) {
+            colour_at(ch, nc, ox + hx + q * nx + t * cx, oy + hy + q * ny + t * cy, cc);
+            for (int k = 0; k < nc; k++)
+                cout[k] += cc[k] / 21;
+        }
+    }
+    for (int k = 0; k < nc; k++)
+        if (fabsf(cin[k] - cout[k]) >= 1.5f / 255)
+            return 0;
+    return 1;
+}
+
+/* (x, y) onto the chord from (ix, iy) to (jx, jy) where it lies out past it (sg: the
+ * outline's orientation) */
+static void onto_chord(double ix, double iy, double jx, double jy, double sg, double *x, double *y)
+{
+    const double L = hypot(jx - ix, jy - iy), cx = (jx - ix) / L, cy = (jy - iy) / L;
+    const double o = -sg * (cx * (*y - iy) - cy * (*x - ix));
+    if (o > 0) {
+        *x -= o * sg * cy;
+        *y += o * sg * cx;
+    }
+}
+
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
-                             int strict_long, int decks)
+                             int strict_long, int decks, const mc_plane *ch, int nch, double ox, double oy)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5),
               SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5);
@@ -2522,19 +2598,21 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         }
         m = mlast + (size_t)(bi - qlast) + 1; /* back to bi, which stays */
         double ix = P[2 * bi], iy = P[2 * bi + 1], jx = P[2 * bj], jy = P[2 * bj + 1], len = 0, px = ix, py = iy;
+        const int held = lobe_over_backdrop(ch, nch, ox, oy, ix, iy, jx, jy, bT, sg); /* the lobe onto the chord */
         for (int s = 1; s <= 4 * M; s++) {
-            double u = (double)s / (4 * M), u2 = u * u, u3 = u2 * u;
-            double x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
-            double y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+            double x, y;
+            hermite_at(ix, iy, jx, jy, bT, (double)s / (4 * M), &x, &y);
+            if (held)
+                onto_chord(ix, iy, jx, jy, sg, &x, &y);
             len += hypot(x - px, y - py);
             px = x;
             py = y;
         }
         int ns = (int)(len / spacing + 0.5);
-        for (int s = 1; s < ns && m + 2 < ocap; s++) {
-            double u = (double)s / ns, u2 = u * u, u3 = u2 * u; /* near enough uniform in length */
-            out[2 * m] = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
-            out[2 * m + 1] = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+        for (int s = 1; s < ns && m + 2 < ocap; s++) { /* near enough uniform in length */
+            hermite_at(ix, iy, jx, jy, bT, (double)s / ns, &out[2 * m], &out[2 * m + 1]);
+            if (held)
+                onto_chord(ix, iy, jx, jy, sg, &out[2 * m], &out[2 * m + 1]);
             m++;
         }
         k = qlast = bj;
@@ -3216,7 +3294,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 const size_t npre = nr;
                 if (pre)
                     memcpy(pre, res, 2 * nr * sizeof *pre);
-                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt, on_backdrop);
+                nr = bridge_notches(&res, nr, &rcap, p.spacing_px, keep, alt, on_backdrop, on_backdrop ? ch : NULL, nc,
+                                    rx0, ry0);
                 free(keep);
                 if (pre)
                     retreat_to_step(res, nr, pre, npre, ch, nc, rx0, ry0);

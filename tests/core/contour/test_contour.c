@@ -350,6 +350,19 @@ static void tinted_notches(void **state)
     grey_cases("tinted notches", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
+/* An S-shaped bridge whose outward lobe lies over the backdrop goes onto its chord there
+ * (sedan 1106 with a contact shadow, 3.68 -> 1.26 px: the outline runs 1 px inside the
+ * chord, the lobe 2.6 px out); with the frames where the outline does bulge out along
+ * such a lobe, whose band differs from the backdrop there by 3-4/255 (sedans 607 and 809
+ * with a contact shadow: held to the chord, 2.97 and 2.81 px), and a coupe whose band at
+ * the backdrop's brightness the lobe's test must leave (437: 2.74 px with a looser one). */
+static void bridge_lobes(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 1106, 1}, {0, 607, 1}, {0, 809, 1}, {3, 437, 0}};
+    grey_cases("bridge lobes", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 /* The chroma snap under a sliver, run by run: a run that the polish kept within 2.5 px
  * of the chroma's half-crossing stays where the polish put it (coupe 536 with a contact
  * shadow, 3.7 px before: on its slanted tail the half-crossing lies out from the
@@ -686,7 +699,7 @@ int main(void)
         cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
         cmocka_unit_test(deck_ends),                   cmocka_unit_test(bridges_off_backdrop),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
-        cmocka_unit_test(tinted_notches),
+        cmocka_unit_test(tinted_notches),              cmocka_unit_test(bridge_lobes),
         cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
         cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
         cmocka_unit_test(polish_outer_ridge),          cmocka_unit_test(bad_frames)};
