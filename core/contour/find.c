@@ -1516,17 +1516,28 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
     return cnt;
 }
 
-/* The chroma (each channel less the channels' mean) and the luminance (that mean) at
- * (x, y) + s (nx, ny) of the frame ch, averaged over 7 px along (tx, ty) */
-static void chroma_across(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double tx, double ty,
-                          double s, float *cr, float *lu)
+/* The colour acc (nc channels) at (x, y) + s (nx, ny) of the frame ch, averaged over 7 px
+ * along (tx, ty) */
+static void colour_across(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double tx, double ty,
+                          double s, float *acc)
 {
-    float acc[4] = {0, 0, 0, 0}, c[4], m = 0;
+    float c[4];
+    for (int q = 0; q < nc; q++)
+        acc[q] = 0;
     for (int t = -3; t <= 3; t++) {
         colour_at(ch, nc, x + s * nx + t * tx, y + s * ny + t * ty, c);
         for (int q = 0; q < nc; q++)
             acc[q] += c[q] / 7;
     }
+}
+
+/* The chroma (each channel less the channels' mean) and the luminance (that mean) at
+ * (x, y) + s (nx, ny) of the frame ch, averaged over 7 px along (tx, ty) */
+static void chroma_across(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double tx, double ty,
+                          double s, float *cr, float *lu)
+{
+    float acc[4], m = 0;
+    colour_across(ch, nc, x, y, nx, ny, tx, ty, s, acc);
     for (int q = 0; q < nc; q++)
         m += acc[q] / (float)nc;
     for (int q = 0; q < nc; q++)
@@ -2230,6 +2241,75 @@ typedef struct {
     double T[4];
 } deep_chord;
 
+/* The bridge's cubic Hermite from (ix, iy) to (jx, jy), end tangents bT (x, y at i, then
+ * at j), at u in [0, 1]. */
+static void hermite_at(double ix, double iy, double jx, double jy, const double *bT, double u, double *x, double *y)
+{
+    const double u2 = u * u, u3 = u2 * u;
+    *x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
+    *y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
+}
+
+/* Whether a bridge's curve is an S whose outward lobe lies over the backdrop. Where both
+ * end tangents turn the same way off the chord, the curve crosses it: one lobe inside,
+ * one outside. Where the outline lies inside the chord, the outward lobe goes out over
+ * the backdrop (sedan 1106 with a contact shadow: 2.6 px past the chord, the outline 1 px
+ * inside it, 3.68 px in all); where the outline bulges out along the lobe, the lobe is
+ * right (sedans 607 and 809 with a contact shadow: held to the chord, they went from 2.28
+ * and 2.12 to 2.97 and 2.81 px). The band between may be at the backdrop's brightness in
+ * both, so the frame decides: the lobe's middle (half way from the chord to its apex, 0.5
+ * px out or more) against the backdrop 4 to 6 px beyond the apex, each averaged over 7 px
+ * along the chord, under 1.5/255 apart in every channel (607's band is 3-4/255 brighter
+ * there, 1106's backdrop is within 1/255). The frame ch (nc planes; NULL: never), xy's
+ * origin in it ox, oy; sg the outline's orientation. */
+static int lobe_over_backdrop(const mc_plane *ch, int nc, double ox, double oy, double ix, double iy, double jx,
+                              double jy, const double *bT, double sg)
+{
+    const double L = hypot(jx - ix, jy - iy);
+    if (!ch || L <= 0)
+        return 0;
+    const double cx = (jx - ix) / L, cy = (jy - iy) / L;
+    if (!((cx * bT[1] - cy * bT[0]) * (cx * bT[3] - cy * bT[2]) > 0))
+        return 0; /* no S */
+    double best = 0, hx = 0, hy = 0;
+    for (int s = 1; s < 64; s++) {
+        double x, y;
+        hermite_at(ix, iy, jx, jy, bT, s / 64.0, &x, &y);
+        double o = -sg * (cx * (y - iy) - cy * (x - ix)); /* out past the chord */
+        if (o > best) {
+            best = o;
+            hx = x;
+            hy = y;
+        }
+    }
+    if (best < 0.5)
+        return 0;
+    const double nx = sg * cy, ny = -sg * cx; /* outward */
+    float cin[4], cout[4] = {0, 0, 0, 0}, cc[4];
+    colour_across(ch, nc, ox + hx, oy + hy, nx, ny, cx, cy, -0.5 * best, cin);
+    for (int q = 4; q <= 6; q++) {
+        colour_across(ch, nc, ox + hx, oy + hy, nx, ny, cx, cy, q, cc);
+        for (int k = 0; k < nc; k++)
+            cout[k] += cc[k] / 3;
+    }
+    for (int k = 0; k < nc; k++)
+        if (fabsf(cin[k] - cout[k]) >= 1.5f / 255)
+            return 0;
+    return 1;
+}
+
+/* (x, y) onto the chord from (ix, iy) to (jx, jy) where it lies out past it (sg: the
+ * outline's orientation) */
+static void onto_chord(double ix, double iy, double jx, double jy, double sg, double *x, double *y)
+{
+    const double L = hypot(jx - ix, jy - iy), cx = (jx - ix) / L, cy = (jy - iy) / L;
+    const double o = -sg * (cx * (*y - iy) - cy * (*x - ix));
+    if (o > 0) {
+        *x -= o * sg * cy;
+        *y += o * sg * cx;
+    }
+}
+
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
  * brightness there is no edge for a few pixels, and the contour dips in to the band's
  * edge and comes back out. Such a dip is short (at most 24 px of points; 40 on the
@@ -2299,79 +2379,6 @@ typedef struct {
  * (nch planes, xy's origin in it ox, oy; NULL: no frame) is held to its chord there
  * (lobe_over_backdrop).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
-/* The bridge's cubic Hermite from (ix, iy) to (jx, jy), end tangents bT (x, y at i, then
- * at j), at u in [0, 1]. */
-static void hermite_at(double ix, double iy, double jx, double jy, const double *bT, double u, double *x, double *y)
-{
-    const double u2 = u * u, u3 = u2 * u;
-    *x = (2 * u3 - 3 * u2 + 1) * ix + (u3 - 2 * u2 + u) * bT[0] + (-2 * u3 + 3 * u2) * jx + (u3 - u2) * bT[2];
-    *y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
-}
-
-/* Whether a bridge's curve is an S whose outward lobe lies over the backdrop. Where both
- * end tangents turn the same way off the chord, the curve crosses it: one lobe inside,
- * one outside. Where the outline lies inside the chord, the outward lobe goes out over
- * the backdrop (sedan 1106 with a contact shadow: 2.6 px past the chord, the outline 1 px
- * inside it, 3.68 px in all); where the outline bulges out along the lobe, the lobe is
- * right (sedans 607 and 809 with a contact shadow: held to the chord, they went from 2.28
- * and 2.12 to 2.97 and 2.81 px). The band between may be at the backdrop's brightness in
- * both, so the frame decides: the lobe's middle (half way from the chord to its apex, 0.5
- * px out or more) against the backdrop 4 to 6 px beyond the apex, each averaged over 7 px
- * along the chord, under 1.5/255 apart in every channel (607's band is 3-4/255 brighter
- * there, 1106's backdrop is within 1/255). The frame ch (nc planes; NULL: never), xy's
- * origin in it ox, oy; sg the outline's orientation. */
-static int lobe_over_backdrop(const mc_plane *ch, int nc, double ox, double oy, double ix, double iy, double jx,
-                              double jy, const double *bT, double sg)
-{
-    const double L = hypot(jx - ix, jy - iy);
-    if (!ch || L <= 0)
-        return 0;
-    const double cx = (jx - ix) / L, cy = (jy - iy) / L;
-    if (!((cx * bT[1] - cy * bT[0]) * (cx * bT[3] - cy * bT[2]) > 0))
-        return 0; /* no S */
-    double best = 0, hx = 0, hy = 0;
-    for (int s = 1; s < 64; s++) {
-        double x, y;
-        hermite_at(ix, iy, jx, jy, bT, s / 64.0, &x, &y);
-        double o = -sg * (cx * (y - iy) - cy * (x - ix)); /* out past the chord */
-        if (o > best) {
-            best = o;
-            hx = x;
-            hy = y;
-        }
-    }
-    if (best < 0.5)
-        return 0;
-    const double nx = sg * cy, ny = -sg * cx; /* outward */
-    float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4];
-    for (int t = -3; t <= 3; t++) {
-        colour_at(ch, nc, ox + hx - 0.5 * best * nx + t * cx, oy + hy - 0.5 * best * ny + t * cy, cc);
-        for (int k = 0; k < nc; k++)
-            cin[k] += cc[k] / 7;
-        for (int q = 4; q <= 6; q++) {
-            colour_at(ch, nc, ox + hx + q * nx + t * cx, oy + hy + q * ny + t * cy, cc);
-            for (int k = 0; k < nc; k++)
-                cout[k] += cc[k] / 21;
-        }
-    }
-    for (int k = 0; k < nc; k++)
-        if (fabsf(cin[k] - cout[k]) >= 1.5f / 255)
-            return 0;
-    return 1;
-}
-
-/* (x, y) onto the chord from (ix, iy) to (jx, jy) where it lies out past it (sg: the
- * outline's orientation) */
-static void onto_chord(double ix, double iy, double jx, double jy, double sg, double *x, double *y)
-{
-    const double L = hypot(jx - ix, jy - iy), cx = (jx - ix) / L, cy = (jy - iy) / L;
-    const double o = -sg * (cx * (*y - iy) - cy * (*x - ix));
-    if (o > 0) {
-        *x -= o * sg * cy;
-        *y += o * sg * cx;
-    }
-}
-
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
                              int strict_long, int decks, const mc_plane *ch, int nch, double ox, double oy)
 {
