@@ -2250,6 +2250,171 @@ static void hermite_at(double ix, double iy, double jx, double jy, const double 
     *y = (2 * u3 - 3 * u2 + 1) * iy + (u3 - 2 * u2 + u) * bT[1] + (-2 * u3 + 3 * u2) * jy + (u3 - u2) * bT[3];
 }
 
+enum { CURVE_M = 32 }; /* a bridge's curve in CURVE_M steps */
+
+/* The bridge's curve from (ix, iy) to (jx, jy), a cubic Hermite whose end tangents are
+ * the unit directions (bx, by) at i and (fx, fy) at j times the chord's length L: its
+ * CURVE_M + 1 samples (hx, hy) and their tangents (tx, ty). */
+static void bridge_curve(double ix, double iy, double jx, double jy, double L, double bx, double by, double fx,
+                         double fy, double *hx, double *hy, double *tx, double *ty)
+{
+    for (int s = 0; s <= CURVE_M; s++) {
+        double u = (double)s / CURVE_M, u2 = u * u, u3 = u2 * u;
+        double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+        double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
+        hx[s] = h00 * ix + h10 * L * bx + h01 * jx + h11 * L * fx;
+        hy[s] = h00 * iy + h10 * L * by + h01 * jy + h11 * L * fy;
+        tx[s] = d00 * ix + d10 * L * bx + d01 * jx + d11 * L * fx;
+        ty[s] = d00 * iy + d10 * L * by + d01 * jy + d11 * L * fy;
+    }
+}
+
+/* how a dip lies against its bridge's curve */
+typedef struct {
+    double depth;   /* the farthest of its points inside the curve */
+    double outside; /* the farthest outside it */
+    double steep;   /* the largest change of the signed depth over two points */
+    long q;         /* the deepest point (-1: none inside) */
+    int s;          /* the curve's sample nearest it */
+} dip_depth;
+
+/* How the dip's points i+1..j-1 of P lie against the curve sampled in hx, hy (tangents
+ * tx, ty; CURVE_M + 1 samples); sg, the outline's orientation, tells inside from out. */
+static dip_depth dip_against_curve(const double *P, long i, long j, const double *hx, const double *hy,
+                                   const double *tx, const double *ty, double sg)
+{
+    dip_depth r = {0, 0, 0, -1, 0};
+    double d1 = 0, d2 = 0;
+    for (long q = i + 1; q < j; q++) {
+        double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
+        int sb = 0;
+        for (int s = 0; s <= CURVE_M; s++) { /* squared distances: the nearest sample */
+            double dx = qx - hx[s], dy = qy - hy[s], d = dx * dx + dy * dy;
+            if (d < dmin) {
+                dmin = d;
+                sb = s;
+            }
+        }
+        dmin = sqrt(dmin);
+        double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
+        if (side > 0) {
+            if (dmin > r.depth) {
+                r.q = q;
+                r.s = sb;
+            }
+            r.depth = fmax(r.depth, dmin);
+        } else
+            r.outside = fmax(r.outside, dmin);
+        double ds = side > 0 ? dmin : -dmin; /* the depth's change over 2 points */
+        if (q >= i + 3)
+            r.steep = fmax(r.steep, fabs(ds - d2));
+        d2 = d1;
+        d1 = ds;
+    }
+    return r;
+}
+
+/* How far the points i+1..j-1 of P lie inside the chord from i to j, at most (sg: the
+ * outline's orientation) */
+static double inside_chord(const double *P, long i, long j, double sg)
+{
+    const double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1], L = hypot(jx - ix, jy - iy);
+    const double ux = (jx - ix) / L, uy = (jy - iy) / L;
+    double in = -1e30;
+    for (long q = i + 1; q < j; q++)
+        in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
+    return in;
+}
+
+/* A dip round the object's top corner, under a band at the backdrop's brightness: the
+ * contour drops off the roof to the band's lower edge, runs along it and meets the
+ * outline again down the tail, past the corner, so the curve from the roof to the tail
+ * bulges out past the chord as over a rounded convex corner, which bridge_notches' tries
+ * take for the outline's own (coupe 707: the contour 4.1 px inside the corner). Here the
+ * frame decides. A start i (ihi down to ilo) and an end j (from jlo, reach points on at
+ * most, short of a dent mark 2) whose flanks, the lines fitted to the 9 points before i
+ * and after j, are straight to 0.6 px and turn towards the object by 15 to 110 degrees;
+ * the curve tangent to them (bridge_curve) lies 3 px or more outside the dip and nowhere
+ * 0.5 px inside it, over a dip entered by a drop (1.6 px over two points) that lies 6 px
+ * or more inside its chord; and the band lies between the dip's deepest point and the
+ * curve. On the frame ch (nc planes; xy's origin in it ox, oy), along the line from the
+ * curve to that point and on, each sample averaged over 7 px across it: the body 3 px
+ * past the point must differ in chroma from the backdrop 4 to 6 px out past the curve by
+ * 2.5/255 or more, and half way from the point to the curve the frame must be of the
+ * body's chroma (0.5 or more of that difference) at the backdrop's brightness (to 3/255:
+ * a band 3.8/255 brighter has an edge of its own, and the tries' bridge along it was
+ * right where the corner's curve bowed 3 px out, coupe 1092 1.29 -> 2.91 px). Over a
+ * corner that is the outline's own the curve goes out over the backdrop and half way
+ * lies on it (coupe 314's tail); a pocket of the backdrop under an overhang is of the
+ * backdrop's chroma there (the CR-V's roof spoiler: 0.0 of it; a test for any chroma
+ * 2/255 off the backdrop's took JPEG's colour fringes in the white for a band, and the
+ * contour went 9 px out over the pocket). Of those, from the latest start (the roof's
+ * last straight run before the drop; one further back bowed out 1-2 px past the truth,
+ * coupe 707 1.59 against 1.32 px), the end whose chord the dip lies deepest inside:
+ * where the outline comes out of the band. Returns whether there is one: its ends (*bi,
+ * *bj), end tangents bT and depth inside its chord *bin. */
+static int corner_in_band(const double *P, long n, const unsigned char *dent, long ilo, long ihi, long jlo, long reach,
+                          double sg, const mc_plane *ch, int nc, double ox, double oy, long *bi, long *bj, double *bT,
+                          double *bin)
+{
+    enum { FK = 8 };
+    const double FLAT = 0.6, TURN = 0.25, DOT = -0.34, DEPTH = 3.0, OUT = 0.5, STEEP = 1.6, IN = 6.0;
+    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255;
+    const double BODY = 3.0;
+    int found = 0;
+    if (!ch || nc < 3)
+        return 0;
+    for (long i = ihi; i >= ilo && i >= FK && !found; i--) { /* the latest start that has one */
+        double bx, by;
+        if (flank_line(P, i - FK, i, &bx, &by) >= FLAT)
+            continue;
+        for (long j = jlo; j - i <= reach && j + FK < n && dent[j] != 2; j++) {
+            double fx, fy;
+            if (flank_line(P, j, j + FK, &fx, &fy) >= FLAT || sg * (bx * fy - by * fx) < TURN ||
+                bx * fx + by * fy < DOT)
+                continue;
+            const double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1],
+                         L = hypot(jx - ix, jy - iy);
+            if (L <= 0)
+                continue;
+            double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
+            bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
+            const dip_depth d = dip_against_curve(P, i, j, hx, hy, tx, ty, sg);
+            if (d.depth < DEPTH || d.outside > OUT || d.steep < STEEP || d.q < 0)
+                continue;
+            const double in = inside_chord(P, i, j, sg);
+            if (in < IN || (found && in <= *bin))
+                continue;
+            /* inwards from the curve to the deepest point and on: the backdrop beyond the
+             * curve, the band, the body */
+            const double cx = hx[d.s], cy = hy[d.s], nx = (P[2 * d.q] - cx) / d.depth,
+                         ny = (P[2 * d.q + 1] - cy) / d.depth;
+            float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
+            for (int s = 4; s <= 6; s++) {
+                chroma_across(ch, nc, ox + cx, oy + cy, nx, ny, -ny, nx, -s, c, &lu);
+                for (int k = 0; k < nc; k++)
+                    back[k] += c[k] / 3;
+                lk += lu / 3;
+            }
+            chroma_across(ch, nc, ox + cx, oy + cy, nx, ny, -ny, nx, 0.5 * d.depth, band, &lb);
+            chroma_across(ch, nc, ox + cx, oy + cy, nx, ny, -ny, nx, d.depth + BODY, body, &lu);
+            float dv[4];
+            const float dl = chroma_apart(body, back, nc, dv);
+            if (dl < TINT || chroma_project(band, back, dv, dl, nc) < PROJ || fabsf(lb - lk) > LUMA)
+                continue;
+            found = 1;
+            *bi = i;
+            *bj = j;
+            *bin = in;
+            bT[0] = L * bx;
+            bT[1] = L * by;
+            bT[2] = L * fx;
+            bT[3] = L * fy;
+        }
+    }
+    return found;
+}
+
 /* Whether a bridge's curve is an S whose outward lobe lies over the backdrop. Where both
  * end tangents turn the same way off the chord, the curve crosses it: one lobe inside,
  * one outside. Where the outline lies inside the chord, the outward lobe goes out over
@@ -2375,6 +2540,10 @@ static void onto_chord(double ix, double iy, double jx, double jy, double sg, do
  * the tail's corner). A bridge so chosen beats any other. A cut-out's alpha has no
  * band at the backdrop's brightness, and there the most outward chord went over a
  * roof's fin from the roof on both sides (the Defender's photograph).
+ * With the frame, a dip on the top also gets corner_in_band's try, for a band over the
+ * top's corner; its bridge wins where the dip lies deeper inside its chord than inside
+ * the chosen bridge's (coupe 707: 5.8 px inside the chord of the fitted flanks' bridge,
+ * which ends on the band's edge short of the corner, 7.4 inside the corner's).
  * A bridge whose curve is an S with its outward lobe over the backdrop of the frame ch
  * (nch planes, xy's origin in it ox, oy; NULL: no frame) is held to its chord there
  * (lobe_over_backdrop).
@@ -2384,7 +2553,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5),
               SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5);
-    const int E = 5, EL = 16, M = 32, FK = 8;
+    const int E = 5, EL = 16, M = CURVE_M, FK = 8;
     const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
@@ -2496,46 +2665,14 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         straight = dent[q] != 2;
                     if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
                         continue;
-                    double hx[33], hy[33], tx[33], ty[33];
-                    for (int s = 0; s <= M; s++) {
-                        double u = (double)s / M, u2 = u * u, u3 = u2 * u;
-                        double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-                        double d00 = 6 * u2 - 6 * u, d10 = 3 * u2 - 4 * u + 1, d01 = -6 * u2 + 6 * u, d11 = 3 * u2 - 2 * u;
-                        hx[s] = h00 * ix + h10 * L * bx + h01 * jx + h11 * L * fx;
-                        hy[s] = h00 * iy + h10 * L * by + h01 * jy + h11 * L * fy;
-                        tx[s] = d00 * ix + d10 * L * bx + d01 * jx + d11 * L * fx;
-                        ty[s] = d00 * iy + d10 * L * by + d01 * jy + d11 * L * fy;
-                    }
-                    double depth = 0, outside = 0, steep = 0, d1 = 0, d2 = 0;
-                    for (long q = i + 1; q < j; q++) {
-                        double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
-                        int sb = 0;
-                        for (int s = 0; s <= M; s++) { /* squared distances: the nearest sample */
-                            double dx = qx - hx[s], dy = qy - hy[s], d = dx * dx + dy * dy;
-                            if (d < dmin) {
-                                dmin = d;
-                                sb = s;
-                            }
-                        }
-                        dmin = sqrt(dmin);
-                        double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
-                        if (side > 0)
-                            depth = fmax(depth, dmin);
-                        else
-                            outside = fmax(outside, dmin);
-                        double ds = side > 0 ? dmin : -dmin; /* the depth's change over 2 points */
-                        if (q >= i + 3)
-                            steep = fmax(steep, fabs(ds - d2));
-                        d2 = d1;
-                        d1 = ds;
-                    }
+                    double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
+                    bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
+                    dip_depth dd = dip_against_curve(P, i, j, hx, hy, tx, ty, sg);
+                    const double depth = dd.depth, outside = dd.outside, steep = dd.steep;
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
-                    /* in: how far the dip's points lie inside the chord between its ends */
                     const double ux = (jx - ix) / L, uy = (jy - iy) / L;
-                    double in = -1e30;
-                    for (long q = i + 1; q < j; q++)
-                        in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
+                    const double in = inside_chord(P, i, j, sg);
                     double bulge = 0; /* how far the curve goes out past the chord */
                     for (int s = 0; s <= M; s++)
                         bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
@@ -2593,6 +2730,18 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                 bi = cand[v].i;
                 bj = cand[v].j;
                 memcpy(bT, cand[v].T, sizeof bT);
+            }
+        }
+        if (top2 && ch) { /* a dip round the top's corner under a band (see corner_in_band) */
+            long ci = -1, cj = -1;
+            double cT[4] = {0, 0, 0, 0}, cin = 0;
+            const double in0 = bi >= 0 ? inside_chord(P, bi, bj, sg) : -1e30;
+            if (corner_in_band(P, (long)n - R, dent, g0 - EL > qlast ? g0 - EL : qlast, g0 - 1, g1s + 1, ST, sg, ch,
+                               nch, ox, oy, &ci, &cj, cT, &cin) &&
+                cin > in0) {
+                bi = ci;
+                bj = cj;
+                memcpy(bT, cT, sizeof bT);
             }
         }
         if (bi < 0) { /* no notch here: on past the group, as the first stage saw it */

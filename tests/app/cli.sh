@@ -135,6 +135,13 @@ if [ -d "$DATA/car_photos" ]; then
       console.log(process.argv[3] + ": height/length " + r.toFixed(4) + ", true " + t.toFixed(4));
       if (Math.abs(r / t - 1) > 0.06) process.exit(1);' "$2" "$3" "$1"
   done
+  # the CR-V's roof spoiler overhangs its rear window, a white pocket under it: the contour
+  # goes in under it (the pocket's inner corner at (557, 31)); a curve from the roof to the
+  # window, taken for a dip under a band, went 9 px out over the white
+  check "contour of the CR-V" "$M" contour "$DATA/car_photos/pk_2026_Honda_CR-V.jpg" -o crv.csv
+  check "the CR-V's contour goes in under its spoiler" node -e '
+    const p = require("fs").readFileSync("crv.csv", "utf8").trim().split("\n").slice(1).map(l => l.split(",").map(Number));
+    process.exit(Math.min(...p.map(q => Math.hypot(q[0] - 557, q[1] - 31))) < 2 ? 0 : 1)'
   # a scene, not a studio (sky, hills and a dirt floor behind the Ramcharger; trees and a
   # test track behind two cars): auto finds the object by GrabCut and says so; the run on
   # the street exports a morph of the nearer, larger car

@@ -363,6 +363,22 @@ static void bridge_lobes(void **state)
     grey_cases("bridge lobes", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
+/* A dip round the top's corner under a band at the backdrop's brightness: the contour
+ * drops off the roof to the band's lower edge and runs along it to the tail, 4 px inside
+ * the corner (coupe 707 4.07 -> 1.32 px; sedan 426 2.76 -> 1.47); the curve from the roof
+ * to the tail rounds it where the band keeps the body's tint. With the corners that are
+ * the outline's own, where such a curve goes out over the backdrop (coupe 314's tail,
+ * both cases, and sedan 505's with a contact shadow: 4.36, 2.83 and 3.12 px with flanks
+ * straight to 1.2 px and any dip, not one 6 px inside its chord), and coupe 1092, whose
+ * band is 3.8/255 brighter than the backdrop (2.91 px where that counted as its
+ * brightness). */
+static void band_corners(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{3, 707, 0}, {0, 426, 0}, {3, 314, 0}, {3, 314, 1}, {0, 505, 1}, {3, 1092, 0}};
+    grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 /* The chroma snap under a sliver, run by run: a run that the polish kept within 2.5 px
  * of the chroma's half-crossing stays where the polish put it (coupe 536 with a contact
  * shadow, 3.7 px before: on its slanted tail the half-crossing lies out from the
@@ -700,8 +716,9 @@ int main(void)
         cmocka_unit_test(deck_ends),                   cmocka_unit_test(bridges_off_backdrop),
         cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
         cmocka_unit_test(tinted_notches),              cmocka_unit_test(bridge_lobes),
-        cmocka_unit_test(chroma_band_reach),           cmocka_unit_test(spikes_and_corners),
-        cmocka_unit_test(bridge_ends),                 cmocka_unit_test(outer_reading),
-        cmocka_unit_test(polish_outer_ridge),          cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(band_corners),                cmocka_unit_test(chroma_band_reach),
+        cmocka_unit_test(spikes_and_corners),          cmocka_unit_test(bridge_ends),
+        cmocka_unit_test(outer_reading),               cmocka_unit_test(polish_outer_ridge),
+        cmocka_unit_test(bad_frames)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
