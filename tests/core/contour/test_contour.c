@@ -366,7 +366,9 @@ static void bridge_lobes(void **state)
 /* A dip round the top's corner under a band at the backdrop's brightness: the contour
  * drops off the roof to the band's lower edge and runs along it to the tail, 4 px inside
  * the corner (coupe 707 4.07 -> 1.32 px; sedan 426 2.76 -> 1.47); the curve from the roof
- * to the tail rounds it where the band keeps the body's tint. With the corners that are
+ * to the tail rounds it where the band keeps the body's tint. On sedan 633 the nearest
+ * ridge's reading so bridged now has the larger area and wins over the outer reading,
+ * which had mended it (1.67 -> 1.47 px). With the corners that are
  * the outline's own, where such a curve goes out over the backdrop (coupe 314's tail,
  * both cases, and sedan 505's with a contact shadow: 4.36, 2.83 and 3.12 px with flanks
  * straight to 1.2 px and any dip, not one 6 px inside its chord), and coupe 1092, whose
@@ -375,7 +377,8 @@ static void bridge_lobes(void **state)
 static void band_corners(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 707, 0}, {0, 426, 0}, {3, 314, 0}, {3, 314, 1}, {0, 505, 1}, {3, 1092, 0}};
+    static const int cases[][3] = {{3, 707, 0}, {0, 426, 0}, {0, 633, 0}, {3, 314, 0},
+                                   {3, 314, 1}, {0, 505, 1}, {3, 1092, 0}};
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
@@ -448,15 +451,16 @@ static void bridge_ends(void **state)
 
 /* Grey bodies whose highlight band's edge, a few px inside, is nearer the snake and
  * stronger than the faint outline above it, so the nearest-ridge polish took the band's
- * edge (sedan 633's deck, 10.78 px before; coupes 938 5.21, 1013 with a contact shadow
- * 5.46, 1016 with one 4.48, 439 with one 3.05): the contour of the outermost ridges on
- * the top has the larger area and wins. (SUV 933, 5.12 px, and coupe 709 with a contact
- * shadow, 4.81, are now mended by the nearest ridge's reading with its tinted notches
- * filled, see tinted_notches.) */
+ * edge (coupes 938 5.21 px before, 1013 with a contact shadow 5.46, 1016 with one 4.48,
+ * 439 with one 3.05): the contour of the outermost ridges on the top has the larger
+ * area and wins. (SUV 933, 5.12 px, and coupe 709 with a contact shadow, 4.81, are now
+ * mended by the nearest ridge's reading with its tinted notches filled, see
+ * tinted_notches; sedan 633's deck, 10.78 px, by that reading's bridge round the tail's
+ * corner, see band_corners.) */
 static void outer_reading(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 633, 0}, {3, 938, 0}, {3, 1013, 1}, {3, 1016, 1}, {3, 439, 1}};
+    static const int cases[][3] = {{3, 938, 0}, {3, 1013, 1}, {3, 1016, 1}, {3, 439, 1}};
     grey_cases("the outer reading", cases, (int)(sizeof cases / sizeof cases[0]), WANT_OUTER);
 }
 
