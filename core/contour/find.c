@@ -1567,6 +1567,30 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
     return v / (dd * dd);
 }
 
+/* Whether a band of the body's chroma at the backdrop's brightness lies inwards of the
+ * point x, y (on the frame ch, nc planes) along the unit normal nx, ny (pointing in)
+ * down to depth px: each sample averaged over 7 px across the line, the body 3 px past
+ * depth must differ in chroma from the backdrop 4 to 6 px out by 2.5/255 or more, and
+ * half way down the frame must be of the body's chroma (0.5 or more of that difference)
+ * at the backdrop's brightness (to 3/255). */
+static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth)
+{
+    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255;
+    const double BODY = 3.0;
+    float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
+    for (int s = 4; s <= 6; s++) {
+        chroma_across(ch, nc, x, y, nx, ny, -ny, nx, -s, c, &lu);
+        for (int k = 0; k < nc; k++)
+            back[k] += c[k] / 3;
+        lk += lu / 3;
+    }
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0.5 * depth, band, &lb);
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, depth + BODY, body, &lu);
+    float dv[4];
+    const float dl = chroma_apart(body, back, nc, dv);
+    return dl >= TINT && chroma_project(band, back, dv, dl, nc) >= PROJ && fabsf(lb - lk) <= LUMA;
+}
+
 /* A grey body's top where a highlight band meets the outline at the backdrop's own
  * brightness has no luminance edge for a stretch: the contour, last of all, may still
  * lie on the band's lower edge, 2 to 8 px inside, under a band that only its chroma
@@ -1879,10 +1903,16 @@ static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int 
  * corner) and none of its points is one that reach_chroma_band moved out (marked in
  * moved, n bytes; NULL: no bulge counts): the snake's balloon bowed out over a flank
  * where a band meets the outline at the backdrop's brightness (SUV 424's tail, 3.1 px),
- * not a band's chroma. And where 1 px in from its apex the frame ch (ox,
- * oy: xy's origin in it) is the backdrop 4 to 6 px beyond the apex: its brightness to
- * 4/255, its chroma to 6/255 (each averaged over 7 px along the chord), and none of
- * those 7 px 10/255 or more off its brightness. A real protrusion (an antenna's foot, a
+ * not a band's chroma; nor where the chord would cut a corner through a band: the
+ * outline turns past the run (the 10 points beyond either end more than 15 degrees off
+ * the chord) and, from 3 of its points 2 px or more out, down to the chord lies a band
+ * of the body's chroma at the backdrop's brightness (band_inside; coupe 1140's tail, a
+ * mesa of the chroma's bleed and then the corner itself, its chord 3 px inside the
+ * corner; a mesa on a straight roof over the same bleed still goes, coupe 1139). And
+ * where 1 px in from its apex the frame ch (ox, oy: xy's origin in it) is the backdrop
+ * 4 to 6 px beyond the apex: its brightness to 4/255, its chroma to 6/255 (each
+ * averaged over 7 px along the chord), and none of those 7 px 10/255 or more off its
+ * brightness. A real protrusion (an antenna's foot, a
  * mirror, the Bronco's windscreen pillar, 3 px wide) differs from the backdrop there.
  * The longest such run from a point goes; the chord takes its place, points about
  * spacing apart. Only over the upper half of the outline: below, beyond a tyre's foot
@@ -1898,7 +1928,8 @@ typedef struct {
 static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
     const size_t FLANK = 5;
-    const double SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966, WEDGE = 0.25;
+    const int BAND_PTS = 3;
+    const double SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966, WEDGE = 0.25, BAND_H = 2.0;
     const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
     const spike_ctx *k_ = vctx;
     const mc_plane *ch = k_->ch;
@@ -1948,6 +1979,19 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
         for (size_t q = i; q <= j && !mv; q++)
             mv = moved[q];
         if (mv)
+            return 0;
+        int cuts = 0, turns = 0; /* the chord cuts a corner through a band of the body's chroma */
+        if (j + 2 * FLANK < n && m > 2 * FLANK) {
+            const double *pb2 = xy + 2 * (m - 1 - 2 * FLANK), *pf2 = pj + 4 * FLANK;
+            const double b2x = pi[0] - pb2[0], b2y = pi[1] - pb2[1], f2x = pf2[0] - pj[0], f2y = pf2[1] - pj[1];
+            turns = (b2x * ux + b2y * uy) < FLANK_COS * hypot(b2x, b2y) ||
+                    (f2x * ux + f2y * uy) < FLANK_COS * hypot(f2x, f2y);
+        }
+        for (size_t q = i + 1; q < j && turns && cuts < BAND_PTS; q++) {
+            const double hq = (xy[2 * q] - xy[2 * i]) * nx + (xy[2 * q + 1] - xy[2 * i + 1]) * ny;
+            cuts += hq >= BAND_H && band_inside(ch, nc, xy[2 * q] + k_->ox, xy[2 * q + 1] + k_->oy, -nx, -ny, hq);
+        }
+        if (cuts >= BAND_PTS)
             return 0;
     }
     float cin[4] = {0, 0, 0, 0}, cout[4] = {0, 0, 0, 0}, cc[4], lone[7], li = 0, lb = 0, d2 = 0;
@@ -2359,8 +2403,6 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
 {
     enum { FK = 8 };
     const double FLAT = 0.6, TURN = 0.25, DOT = -0.34, DEPTH = 3.0, OUT = 0.5, STEEP = 1.6, IN = 6.0;
-    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255;
-    const double BODY = 3.0;
     int found = 0;
     if (!ch || nc < 3)
         return 0;
@@ -2385,22 +2427,10 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
             const double in = inside_chord(P, i, j, sg);
             if (in < IN || (found && in <= *bin))
                 continue;
-            /* inwards from the curve to the deepest point and on: the backdrop beyond the
-             * curve, the band, the body */
-            const double cx = hx[d.s], cy = hy[d.s], nx = (P[2 * d.q] - cx) / d.depth,
-                         ny = (P[2 * d.q + 1] - cy) / d.depth;
-            float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
-            for (int s = 4; s <= 6; s++) {
-                chroma_across(ch, nc, ox + cx, oy + cy, nx, ny, -ny, nx, -s, c, &lu);
-                for (int k = 0; k < nc; k++)
-                    back[k] += c[k] / 3;
-                lk += lu / 3;
-            }
-            chroma_across(ch, nc, ox + cx, oy + cy, nx, ny, -ny, nx, 0.5 * d.depth, band, &lb);
-            chroma_across(ch, nc, ox + cx, oy + cy, nx, ny, -ny, nx, d.depth + BODY, body, &lu);
-            float dv[4];
-            const float dl = chroma_apart(body, back, nc, dv);
-            if (dl < TINT || chroma_project(band, back, dv, dl, nc) < PROJ || fabsf(lb - lk) > LUMA)
+            /* inwards from the curve to the deepest point and on */
+            const double cx = hx[d.s], cy = hy[d.s];
+            if (!band_inside(ch, nc, ox + cx, oy + cy, (P[2 * d.q] - cx) / d.depth, (P[2 * d.q + 1] - cy) / d.depth,
+                             d.depth))
                 continue;
             found = 1;
             *bi = i;

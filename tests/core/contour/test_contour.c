@@ -382,6 +382,20 @@ static void band_corners(void **state)
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
+/* A bulge's chord that would cut the top's corner through a band of the body's chroma
+ * at the backdrop's brightness stays: coupe 1140's tail, where the run to drop is a flat
+ * mesa of the chroma's bleed followed by the corner itself (3.11 -> 2.51 px; its chord
+ * went 3 px inside the corner). With the bulges that must still go: coupe 1139's, a mesa
+ * on a straight roof over the same bleed (3.30 px where the band's test alone kept it:
+ * the flanks must turn too), and sedan 505's with a contact shadow, at the tail's
+ * corner, its middle darker than the backdrop (2.83 px where the turn alone kept it). */
+static void bulge_corners(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{3, 1140, 0}, {3, 1139, 0}, {0, 505, 1}};
+    grey_cases("bulge corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
 /* The chroma snap under a sliver, run by run: a run that the polish kept within 2.5 px
  * of the chroma's half-crossing stays where the polish put it (coupe 536 with a contact
  * shadow, 3.7 px before: on its slanted tail the half-crossing lies out from the
@@ -711,18 +725,32 @@ static void bad_frames(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(clean_frames_meet_the_floor), cmocka_unit_test(leaves),
-        cmocka_unit_test(grey_bodies),                 cmocka_unit_test(soft_shadow),
-        cmocka_unit_test(antenna),                     cmocka_unit_test(background_plate),
-        cmocka_unit_test(specular_band),               cmocka_unit_test(grey_band_seeds),
-        cmocka_unit_test(contact_shadow),              cmocka_unit_test(band_slit),
-        cmocka_unit_test(thin_sliver),                 cmocka_unit_test(top_dips),
-        cmocka_unit_test(deck_ends),                   cmocka_unit_test(bridges_off_backdrop),
-        cmocka_unit_test(band_excursions),             cmocka_unit_test(chroma_snap_runs),
-        cmocka_unit_test(tinted_notches),              cmocka_unit_test(bridge_lobes),
-        cmocka_unit_test(band_corners),                cmocka_unit_test(chroma_band_reach),
-        cmocka_unit_test(spikes_and_corners),          cmocka_unit_test(bridge_ends),
-        cmocka_unit_test(outer_reading),               cmocka_unit_test(polish_outer_ridge),
-        cmocka_unit_test(bad_frames)};
+        cmocka_unit_test(clean_frames_meet_the_floor),
+        cmocka_unit_test(leaves),
+        cmocka_unit_test(grey_bodies),
+        cmocka_unit_test(soft_shadow),
+        cmocka_unit_test(antenna),
+        cmocka_unit_test(background_plate),
+        cmocka_unit_test(specular_band),
+        cmocka_unit_test(grey_band_seeds),
+        cmocka_unit_test(contact_shadow),
+        cmocka_unit_test(band_slit),
+        cmocka_unit_test(thin_sliver),
+        cmocka_unit_test(top_dips),
+        cmocka_unit_test(deck_ends),
+        cmocka_unit_test(bridges_off_backdrop),
+        cmocka_unit_test(band_excursions),
+        cmocka_unit_test(chroma_snap_runs),
+        cmocka_unit_test(tinted_notches),
+        cmocka_unit_test(bridge_lobes),
+        cmocka_unit_test(band_corners),
+        cmocka_unit_test(bulge_corners),
+        cmocka_unit_test(chroma_band_reach),
+        cmocka_unit_test(spikes_and_corners),
+        cmocka_unit_test(bridge_ends),
+        cmocka_unit_test(outer_reading),
+        cmocka_unit_test(polish_outer_ridge),
+        cmocka_unit_test(bad_frames),
+    };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
