@@ -1572,10 +1572,12 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
  * down to depth px: each sample averaged over 7 px across the line, the body 3 px past
  * depth must differ in chroma from the backdrop 4 to 6 px out by 2.5/255 or more, and
  * half way down the frame must be of the body's chroma (0.5 or more of that difference)
- * at the backdrop's brightness (to 3/255). */
-static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth)
+ * at the backdrop's brightness (to 3/255). With bright, a band up to 6/255 brighter than
+ * the backdrop, where the point itself must be of the body's chroma too (0.8 or more): a
+ * point out over the chroma's bleed past the outline is not. */
+static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth, int bright)
 {
-    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255;
+    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = (bright ? 6.0f : 3.0f) / 255, ON = 0.8f;
     const double BODY = 3.0;
     float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
     for (int s = 4; s <= 6; s++) {
@@ -1588,7 +1590,12 @@ static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, depth + BODY, body, &lu);
     float dv[4];
     const float dl = chroma_apart(body, back, nc, dv);
-    return dl >= TINT && chroma_project(band, back, dv, dl, nc) >= PROJ && fabsf(lb - lk) <= LUMA;
+    if (!(dl >= TINT && chroma_project(band, back, dv, dl, nc) >= PROJ && fabsf(lb - lk) <= LUMA))
+        return 0;
+    if (!bright)
+        return 1;
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0, c, &lu); /* the point itself */
+    return chroma_project(c, back, dv, dl, nc) >= ON;
 }
 
 /* A grey body's top where a highlight band meets the outline at the backdrop's own
@@ -1989,7 +1996,7 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
         }
         for (size_t q = i + 1; q < j && turns && cuts < BAND_PTS; q++) {
             const double hq = (xy[2 * q] - xy[2 * i]) * nx + (xy[2 * q + 1] - xy[2 * i + 1]) * ny;
-            cuts += hq >= BAND_H && band_inside(ch, nc, xy[2 * q] + k_->ox, xy[2 * q + 1] + k_->oy, -nx, -ny, hq);
+            cuts += hq >= BAND_H && band_inside(ch, nc, xy[2 * q] + k_->ox, xy[2 * q + 1] + k_->oy, -nx, -ny, hq, 0);
         }
         if (cuts >= BAND_PTS)
             return 0;
@@ -2387,7 +2394,10 @@ static double inside_chord(const double *P, long i, long j, double sg)
  * 2.5/255 or more, and half way from the point to the curve the frame must be of the
  * body's chroma (0.5 or more of that difference) at the backdrop's brightness (to 3/255:
  * a band 3.8/255 brighter has an edge of its own, and the tries' bridge along it was
- * right where the corner's curve bowed 3 px out, coupe 1092 1.29 -> 2.91 px). Over a
+ * right where the corner's curve bowed 3 px out, coupe 1092 1.29 -> 2.91 px), or up to
+ * 6/255 brighter where the curve itself lies on the body's chroma (band_inside's bright
+ * test: coupe 1296's tail, a band 4.8/255 brighter, the curve on the body's darker rim,
+ * 7.01 -> 1.76 px; on 1092 the curve lies out over the chroma's bleed, 0.5 of it). Over a
  * corner that is the outline's own the curve goes out over the backdrop and half way
  * lies on it (coupe 314's tail); a pocket of the backdrop under an overhang is of the
  * backdrop's chroma there (the CR-V's roof spoiler: 0.0 of it; a test for any chroma
@@ -2429,8 +2439,9 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
                 continue;
             /* inwards from the curve to the deepest point and on */
             const double cx = hx[d.s], cy = hy[d.s];
-            if (!band_inside(ch, nc, ox + cx, oy + cy, (P[2 * d.q] - cx) / d.depth, (P[2 * d.q + 1] - cy) / d.depth,
-                             d.depth))
+            const double nx = (P[2 * d.q] - cx) / d.depth, ny = (P[2 * d.q + 1] - cy) / d.depth;
+            if (!band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 0) &&
+                !band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 1))
                 continue;
             found = 1;
             *bi = i;

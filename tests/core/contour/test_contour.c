@@ -373,12 +373,14 @@ static void bridge_lobes(void **state)
  * both cases, and sedan 505's with a contact shadow: 4.36, 2.83 and 3.12 px with flanks
  * straight to 1.2 px and any dip, not one 6 px inside its chord), and coupe 1092, whose
  * band is 3.8/255 brighter than the backdrop (2.91 px where that counted as its
- * brightness). */
+ * brightness). Coupe 1296's band is brighter still, 4.8/255, but there the corner's
+ * curve lies on the body's darker rim, of the body's chroma (7.01 -> 1.76 px; on 1092
+ * the curve lies over the chroma's bleed). */
 static void band_corners(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 707, 0}, {0, 426, 0}, {0, 633, 0}, {3, 314, 0},
-                                   {3, 314, 1}, {0, 505, 1}, {3, 1092, 0}};
+    static const int cases[][3] = {{3, 707, 0}, {0, 426, 0}, {0, 633, 0},  {3, 314, 0},
+                                   {3, 314, 1}, {0, 505, 1}, {3, 1092, 0}, {3, 1296, 0}};
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
