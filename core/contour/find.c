@@ -1900,7 +1900,13 @@ static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int 
  * took out over the backdrop and back (a JPEG block's chroma bleeding past a grey top:
  * sedan 426's nose, 505's tail). A run is one where, off the chord from the point before
  * it to the point after, its apex lies h_lo to h_hi px out, and 0.3 times the chord's
- * length, and none of it more than 0.5 px in; and where the apex lies out past both
+ * length, and none of it more than 0.5 px in (up to 6 px in where the outline runs on
+ * along the chord at both ends, as below for a bulge, and with moved such a run may be
+ * up to run_max + 12 points long: a jog, a spike that the polish took out over the
+ * backdrop beside a notch in to a band's edge, sedan 1293's deck 4.65 -> 1.35 px; the
+ * longest run from a point goes, so the run over both wins over the spike's chord to
+ * the notch's foot);
+ * and where the apex lies out past both
  * flanks' lines (each through the run's end and the point 5 beyond it) by a quarter of
  * its height or more: a spike sticks out of the outline, a rounded corner that a band
  * meets at the backdrop's brightness lies inside its flanks' lines (coupe 705's tail:
@@ -1929,14 +1935,14 @@ typedef struct {
     int nc;
     double ox, oy, orient, h_lo, h_hi;
     const unsigned char *moved;
-    size_t n;
+    size_t n, plain_max;
 } spike_ctx;
 
 static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
     const size_t FLANK = 5;
     const int BAND_PTS = 3;
-    const double SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966, WEDGE = 0.25, BAND_H = 2.0;
+    const double SPIKE_RATIO = 0.3, BULGE_RATIO = 0.12, FLANK_COS = 0.966, WEDGE = 0.25, BAND_H = 2.0, JOG_IN = 6.0;
     const float LUMA_TOL = 4.0f / 255, CHROMA_TOL = 6.0f / 255, LONE_TOL = 10.0f / 255;
     const spike_ctx *k_ = vctx;
     const mc_plane *ch = k_->ch;
@@ -1959,8 +1965,10 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
         }
         hmin = fmin(hmin, h);
     }
-    if (hmax < k_->h_lo || hmax > k_->h_hi || hmax < BULGE_RATIO * c || hmin < -0.5)
+    if (hmax < k_->h_lo || hmax > k_->h_hi || hmax < BULGE_RATIO * c || hmin < -JOG_IN)
         return 0;
+    if (hmin >= -0.5 && j - i - 1 > k_->plain_max)
+        return 0; /* past plain_max points only a jog */
     /* the flanks: the 5 points before the run (those already kept, i's copy last, or
      * the tail's at the start) and the 5 after it */
     const int flanks = j + FLANK < n;
@@ -1975,6 +1983,9 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
         bl = hypot(bx, by);
         fl = hypot(fx, fy);
     }
+    if (hmin < -0.5 &&
+        (!flanks || bl <= 0 || fl <= 0 || (bx * ux + by * uy) < FLANK_COS * bl || (fx * ux + fy * uy) < FLANK_COS * fl))
+        return 0;                  /* a notch beside the spike only where the outline runs on along the chord: a jog */
     if (hmax >= SPIKE_RATIO * c) { /* a spike: out past both flanks' lines */
         if (flanks && bl > 0 && fl > 0 &&
             fmin(orient * ((pa[0] - pi[0]) * by - (pa[1] - pi[1]) * bx) / bl,
@@ -2033,10 +2044,11 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy, double spacing,
                           const unsigned char *moved, size_t run_max, double h_lo, double h_hi)
 {
+    enum { JOG_EXTRA = 12 }; /* a jog's run may be this many points longer */
     if (n < 32)
         return n;
-    spike_ctx ctx = {ch, nc, ox, oy, orientation(xy, n), h_lo, h_hi, moved, n};
-    return replace_runs(xy, n, run_max, spacing, spike_run, &ctx);
+    spike_ctx ctx = {ch, nc, ox, oy, orientation(xy, n), h_lo, h_hi, moved, n, run_max};
+    return replace_runs(xy, n, moved ? run_max + JOG_EXTRA : run_max, spacing, spike_run, &ctx);
 }
 
 /* Cuts small loops out of a closed polyline: where segment i crosses segment j a few

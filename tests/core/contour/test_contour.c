@@ -438,12 +438,15 @@ static void chroma_band_reach(void **state)
  * rounded 4 px out (314 3.94 -> 1.47, with a contact shadow 3.78 -> 1.71); with the
  * frames whose notches at a corner must still be bridged (coupe 408 with a contact
  * shadow, sedan 330, coupe 412) and whose rounded tail corner, at the band's chroma,
- * must not be cut by a bulge's chord (coupe 516, in chroma_band_reach). */
+ * must not be cut by a bulge's chord (coupe 516, in chroma_band_reach). And a jog on a
+ * sedan's deck, a spike 3 px out over the backdrop beside a notch 4.6 px in to the
+ * band's edge: the run over both goes, not the spike's chord to the notch's foot (1293
+ * 4.65 -> 1.35 px). */
 static void spikes_and_corners(void **state)
 {
     (void)state;
     static const int cases[][3] = {{0, 426, 0}, {0, 426, 1}, {0, 505, 1}, {2, 424, 0}, {3, 314, 0},
-                                   {3, 314, 1}, {3, 408, 1}, {0, 330, 0}, {3, 412, 0}};
+                                   {3, 314, 1}, {3, 408, 1}, {0, 330, 0}, {3, 412, 0}, {0, 1293, 0}};
     grey_cases("spikes and corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
