@@ -1905,12 +1905,11 @@ static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int 
  * up to run_max + 12 points long: a jog, a spike that the polish took out over the
  * backdrop beside a notch in to a band's edge, sedan 1293's deck 4.65 -> 1.35 px; the
  * longest run from a point goes, so the run over both wins over the spike's chord to
- * the notch's foot);
- * and where the apex lies out past both
- * flanks' lines (each through the run's end and the point 5 beyond it) by a quarter of
- * its height or more: a spike sticks out of the outline, a rounded corner that a band
- * meets at the backdrop's brightness lies inside its flanks' lines (coupe 705's tail:
- * its corner went for a chord, 3.3 px in). A lower bulge (its apex 0.12 to 0.3 times the
+ * the notch's foot); and where the apex lies out past both flanks' lines (each through
+ * the run's end and the point 5 beyond it) by a quarter of its height or more: a spike
+ * sticks out of the outline, a rounded corner that a band meets at the backdrop's
+ * brightness lies inside its flanks' lines (coupe 705's tail: its corner went for a
+ * chord, 3.3 px in). A lower bulge (its apex 0.12 to 0.3 times the
  * chord out) counts where the outline runs on along the chord at both ends (over the 5
  * points beyond each, within 15 degrees of it: a straight flank, never a rounded
  * corner) and none of its points is one that reach_chroma_band moved out (marked in
