@@ -1572,12 +1572,12 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
  * down to depth px: each sample averaged over 7 px across the line, the body 3 px past
  * depth must differ in chroma from the backdrop 4 to 6 px out by 2.5/255 or more, and
  * half way down the frame must be of the body's chroma (0.5 or more of that difference)
- * at the backdrop's brightness (to 3/255). With bright, a band up to 6/255 brighter than
- * the backdrop, where the point itself must be of the body's chroma too (0.8 or more): a
+ * at the backdrop's brightness (to 3/255). With bright, also a band up to 6/255 brighter
+ * than the backdrop, where the point itself is of the body's chroma too (0.8 or more): a
  * point out over the chroma's bleed past the outline is not. */
 static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth, int bright)
 {
-    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = (bright ? 6.0f : 3.0f) / 255, ON = 0.8f;
+    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255, BRIGHT = 6.0f / 255, ON = 0.8f;
     const double BODY = 3.0;
     float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
     for (int s = 4; s <= 6; s++) {
@@ -1590,10 +1590,12 @@ static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, depth + BODY, body, &lu);
     float dv[4];
     const float dl = chroma_apart(body, back, nc, dv);
-    if (!(dl >= TINT && chroma_project(band, back, dv, dl, nc) >= PROJ && fabsf(lb - lk) <= LUMA))
+    if (!(dl >= TINT && chroma_project(band, back, dv, dl, nc) >= PROJ))
         return 0;
-    if (!bright)
+    if (fabsf(lb - lk) <= LUMA)
         return 1;
+    if (!bright || !(fabsf(lb - lk) <= BRIGHT))
+        return 0;
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0, c, &lu); /* the point itself */
     return chroma_project(c, back, dv, dl, nc) >= ON;
 }
@@ -1982,8 +1984,10 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
         bl = hypot(bx, by);
         fl = hypot(fx, fy);
     }
-    if (hmin < -0.5 &&
-        (!flanks || bl <= 0 || fl <= 0 || (bx * ux + by * uy) < FLANK_COS * bl || (fx * ux + fy * uy) < FLANK_COS * fl))
+    /* the outline runs on along the chord at both ends (the 5 points beyond each within 15 degrees of it) */
+    const int along = flanks && bl > 0 && fl > 0 &&
+                      !((bx * ux + by * uy) < FLANK_COS * bl || (fx * ux + fy * uy) < FLANK_COS * fl);
+    if (hmin < -0.5 && !along)
         return 0;                  /* a notch beside the spike only where the outline runs on along the chord: a jog */
     if (hmax >= SPIKE_RATIO * c) { /* a spike: out past both flanks' lines */
         if (flanks && bl > 0 && fl > 0 &&
@@ -1991,8 +1995,7 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
                  orient * ((pa[0] - pj[0]) * fy - (pa[1] - pj[1]) * fx) / fl) < WEDGE * hmax)
             return 0;
     } else { /* a bulge: on a straight flank, not the band's chroma */
-        int mv = !moved || !flanks || bl <= 0 || fl <= 0 || (bx * ux + by * uy) < FLANK_COS * bl ||
-                 (fx * ux + fy * uy) < FLANK_COS * fl;
+        int mv = !moved || !along;
         for (size_t q = i; q <= j && !mv; q++)
             mv = moved[q];
         if (mv)
@@ -2451,8 +2454,7 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
             /* inwards from the curve to the deepest point and on */
             const double cx = hx[d.s], cy = hy[d.s];
             const double nx = (P[2 * d.q] - cx) / d.depth, ny = (P[2 * d.q + 1] - cy) / d.depth;
-            if (!band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 0) &&
-                !band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 1))
+            if (!band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 1))
                 continue;
             found = 1;
             *bi = i;
