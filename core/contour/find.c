@@ -1696,19 +1696,22 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
  * backdrop is the backdrop's grey. Profiles as in reach_chroma_band, from 8 px in to
  * 10 px out in half-pixel steps along the outward normal (on the frame ch; ox, oy: xy's
  * origin in it). The backdrop's chroma and luminance are the means from 5 px out, the
- * object's chroma the mean 6 to 8 px in. Where those two chromas differ by 6/255 or more
- * (a fainter tint is no match for JPEG's half-resolution chroma), the profile is
+ * object's chroma the mean 6 to 8 px in. Where those two chromas differ by 3.5/255 or
+ * more (sedan 1220's deck, 4.9/255, and sedan 1244's tail with a contact shadow, 4.1:
+ * bows 3.0-3.3 px out; the move goes only in, from the backdrop's own chroma, so a
+ * faint chroma's bleed past the outline can only stop it short), the profile is
  * projected on their difference (1 the object, 0 the backdrop), and the backdrop's
  * samples are steady (the projection's rms under 0.2), the point moves in to the first
  * half-crossing inward (two samples past it) if that lies 1.25 to 6 px in, every sample
  * from 0.5 px out to the crossing is of the backdrop's brightness (to 4/255: no step
  * the contour could be on), and the point's samples from 1 px in out are of the
- * backdrop's chroma (the projection under 0.25). A chroma that bleeds out past the
- * outline only stops the move short of it. The moves go through apply_moves. Returns
- * their count. */
+ * backdrop's chroma (the projection under 0.3: JPEG smears the tint's edge over 2-3 px,
+ * and on coupe 1167's tail the samples 1 px in read 0.26-0.27 of the way with the
+ * crossing 2.5 px in). A chroma that bleeds out past the outline only stops the move
+ * short of it. The moves go through apply_moves. Returns their count. */
 static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
 {
-    const float CHROMA_MIN = 6.0f / 255, LUMA_TOL = 4.0f / 255;
+    const float CHROMA_MIN = 3.5f / 255, LUMA_TOL = 4.0f / 255;
     if (n < 8 || nc < 3)
         return 0;
     double *off = calloc(2 * n, sizeof *off);
@@ -1771,7 +1774,7 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
                 q = k;
                 break;
             }
-            ok = fabsf(lu[k] - lb) < LUMA_TOL && (k < KP - K0 || pr[k] < 0.25f);
+            ok = fabsf(lu[k] - lb) < LUMA_TOL && (k < KP - K0 || pr[k] < 0.30f);
         }
         if (q < 0 || !ok || q > -3 - K0) /* the crossing 1.25 px in at least (below) */
             continue;
@@ -2595,9 +2598,13 @@ static void onto_chord(double ix, double iy, double jx, double jy, double sg, do
  * band at the backdrop's brightness, and there the most outward chord went over a
  * roof's fin from the roof on both sides (the Defender's photograph).
  * With the frame, a dip on the top also gets corner_in_band's try, for a band over the
- * top's corner; its bridge wins where the dip lies deeper inside its chord than inside
- * the chosen bridge's (coupe 707: 5.8 px inside the chord of the fitted flanks' bridge,
- * which ends on the band's edge short of the corner, 7.4 inside the corner's).
+ * top's corner, reaching 48 px: the band can run 40 px and more from the drop to the
+ * corner (coupe 1358 and sedan 1387: 43-44 px to the end past it), while a reach of 56
+ * px and more went from a notch on the deck round a visible corner, 3-6 px out over
+ * the backdrop (coupes 1066 and 1077); its bridge wins where the dip lies deeper inside
+ * its chord than inside the chosen bridge's (coupe 707: 5.8 px inside the chord of the
+ * fitted flanks' bridge, which ends on the band's edge short of the corner, 7.4 inside
+ * the corner's).
  * A bridge whose curve is an S with its outward lobe over the backdrop of the frame ch
  * (nch planes, xy's origin in it ox, oy; NULL: no frame) is held to its chord there
  * (lobe_over_backdrop).
@@ -2606,7 +2613,8 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                              int strict_long, int decks, const mc_plane *ch, int nch, double ox, double oy)
 {
     const int F = 6, S = (int)(24 / spacing + 0.5), ST = (int)(40 / spacing + 0.5),
-              SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5);
+              SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5),
+              SC = (int)(48 / spacing + 0.5);
     const int E = 5, EL = 16, M = CURVE_M, FK = 8;
     const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
     double *xy = *pxy;
@@ -2790,7 +2798,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
             long ci = -1, cj = -1;
             double cT[4] = {0, 0, 0, 0}, cin = 0;
             const double in0 = bi >= 0 ? inside_chord(P, bi, bj, sg) : -1e30;
-            if (corner_in_band(P, (long)n - R, dent, g0 - EL > qlast ? g0 - EL : qlast, g0 - 1, g1s + 1, ST, sg, ch,
+            if (corner_in_band(P, (long)n - R, dent, g0 - EL > qlast ? g0 - EL : qlast, g0 - 1, g1s + 1, SC, sg, ch,
                                nch, ox, oy, &ci, &cj, cT, &cin) &&
                 cin > in0) {
                 bi = ci;

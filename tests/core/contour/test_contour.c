@@ -319,11 +319,15 @@ static void deck_ends(void **state)
  * 2.46, coupe 721 with one 3.52 -> 1.38: the shortest within 0.15 px of its depth), and
  * a long reach's curve over a soft falloff, out over the backdrop's grey past a band
  * that keeps the body's tint (sedan 939 3.43 -> 2.38: the curve goes back in onto the
- * tint's edge). */
+ * tint's edge). And bows past bands of a fainter tint, 4.1-4.9/255 off the backdrop's
+ * grey (sedan 1220's deck 3.30 -> 1.90, sedan 1244's tail with a contact shadow 3.04 ->
+ * 1.59), or whose tint's edge JPEG smeared over the point's own samples (coupe 1167's
+ * tail, 0.26-0.27 of the way to the body's chroma 1 px in: 3.29 -> 1.28). */
 static void bridges_off_backdrop(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1}, {3, 721, 0}, {3, 721, 1}, {0, 517, 1}, {3, 600, 0}, {0, 939, 0}};
+    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1}, {3, 721, 0},  {3, 721, 1},  {0, 517, 1},
+                                   {3, 600, 0},  {0, 939, 0}, {0, 1220, 0}, {0, 1244, 1}, {3, 1167, 0}};
     grey_cases("bridges off the backdrop", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
@@ -375,12 +379,14 @@ static void bridge_lobes(void **state)
  * band is 3.8/255 brighter than the backdrop (2.91 px where that counted as its
  * brightness). Coupe 1296's band is brighter still, 4.8/255, but there the corner's
  * curve lies on the body's darker rim, of the body's chroma (7.01 -> 1.76 px; on 1092
- * the curve lies over the chroma's bleed). */
+ * the curve lies over the chroma's bleed). And dips whose band runs 40 px and more from
+ * the drop to the corner, past a 40 px reach (coupe 1358, both cases, 3.46 and 3.57 ->
+ * 2.08 and 1.38 px; sedan 1387's deck into its tail, 7.73 -> 1.51). */
 static void band_corners(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 707, 0}, {0, 426, 0}, {0, 633, 0},  {3, 314, 0},
-                                   {3, 314, 1}, {0, 505, 1}, {3, 1092, 0}, {3, 1296, 0}};
+    static const int cases[][3] = {{3, 707, 0},  {0, 426, 0},  {0, 633, 0},  {3, 314, 0},  {3, 314, 1}, {0, 505, 1},
+                                   {3, 1092, 0}, {3, 1296, 0}, {3, 1358, 0}, {3, 1358, 1}, {0, 1387, 0}};
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
