@@ -1708,10 +1708,20 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
  * backdrop's chroma (the projection under 0.3: JPEG smears the tint's edge over 2-3 px,
  * and on coupe 1167's tail the samples 1 px in read 0.26-0.27 of the way with the
  * crossing 2.5 px in). A chroma that bleeds out past the outline only stops the move
- * short of it. The moves go through apply_moves. Returns their count. */
+ * short of it. Where the profile leaves the backdrop's brightness before any crossing,
+ * every sample from the point to there of the backdrop's chroma (under 0.35 of the
+ * way), the point moves instead onto that luminance step if it is sharp, as in
+ * retreat_to_step (20/255 or more within 6 px, its steepest 1 px 0.24 of that): to the
+ * half-level crossing of its first 2 px, 1.25 to 6 px in. That is a visible edge under
+ * a curve out over the backdrop, the tint's crossing lagging 1-1.5 px behind it in
+ * JPEG's chroma (coupe 1364's tail: the outer polish and a short bridge's steep end
+ * both 2.9-3.0 px out); a band at the backdrop's brightness is of the body's chroma
+ * out to the outline, so the contour on it does not move. The moves go through
+ * apply_moves. Returns their count. */
 static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
 {
-    const float CHROMA_MIN = 3.5f / 255, LUMA_TOL = 4.0f / 255;
+    const float CHROMA_MIN = 3.5f / 255, LUMA_TOL = 4.0f / 255, STEP_CHROMA = 0.35f, STEP_RISE = 20.0f / 255,
+                STEP_SHARP = 0.24f;
     if (n < 8 || nc < 3)
         return 0;
     double *off = calloc(2 * n, sizeof *off);
@@ -1768,17 +1778,33 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
 #undef RTC_SAMPLE
         for (int k = 0; k <= 1 - K0; k++)
             pr[k] = chroma_project(cr[k], cb, d, dd, nc);
-        int q = -1;
+        int q = -1, kl = -1, back = 1; /* kl: the first sample off the backdrop's brightness */
         for (int k = 1 - K0; k >= 1 && ok; k--) {
             if (pr[k] >= 0.5f && pr[k - 1] >= 0.5f) {
                 q = k;
                 break;
             }
-            ok = fabsf(lu[k] - lb) < LUMA_TOL && (k < KP - K0 || pr[k] < 0.30f);
+            const int chroma = k < KP - K0 || pr[k] < 0.30f;
+            ok = fabsf(lu[k] - lb) < LUMA_TOL && chroma;
+            if (!ok && chroma)
+                kl = k;
+            back = back && pr[k] < STEP_CHROMA;
         }
-        if (q < 0 || !ok || q > -3 - K0) /* the crossing 1.25 px in at least (below) */
-            continue;
-        double e = step * (q + K0 + (pr[q] - 0.5f) / (pr[q] - pr[q + 1] + 1e-12f));
+        double e = 0;
+        if (q >= 0 && ok && q <= -3 - K0) /* the crossing 1.25 px in at least (below) */
+            e = step * (q + K0 + (pr[q] - 0.5f) / (pr[q] - pr[q + 1] + 1e-12f));
+        else if (q < 0 && kl >= 6 && back) { /* a sharp step, the backdrop's chroma out to it */
+            const float sgn = lu[kl] > lb ? 1.0f : -1.0f, rise = sgn * (lu[kl >= 12 ? kl - 12 : 0] - lb);
+            float steep = 0;
+            for (int k = kl + 1; k >= kl - 4; k--)
+                steep = fmaxf(steep, sgn * (lu[k - 2] - lu[k]));
+            if (rise >= STEP_RISE && steep >= STEP_SHARP * rise) {
+                const float half = lb + 0.5f * (lu[kl - 4] - lb);
+                for (int k = kl + 1; k > kl - 4 && e == 0; k--)
+                    if (sgn * (lu[k] - half) <= 0 && sgn * (lu[k - 1] - half) > 0)
+                        e = step * (k + K0 - (half - lu[k]) / (lu[k - 1] - lu[k]));
+            }
+        }
         if (e > -1.25 || e < -6)
             continue;
         off[2 * i] = e * nx;

@@ -322,12 +322,14 @@ static void deck_ends(void **state)
  * tint's edge). And bows past bands of a fainter tint, 4.1-4.9/255 off the backdrop's
  * grey (sedan 1220's deck 3.30 -> 1.90, sedan 1244's tail with a contact shadow 3.04 ->
  * 1.59), or whose tint's edge JPEG smeared over the point's own samples (coupe 1167's
- * tail, 0.26-0.27 of the way to the body's chroma 1 px in: 3.29 -> 1.28). */
+ * tail, 0.26-0.27 of the way to the body's chroma 1 px in: 3.29 -> 1.28). And a visible
+ * sharp edge under a curve out over the backdrop, the tint's crossing lagging behind it
+ * (coupe 1364's tail, 3.46 -> 2.66: the points go onto the luminance step). */
 static void bridges_off_backdrop(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1}, {3, 721, 0},  {3, 721, 1},  {0, 517, 1},
-                                   {3, 600, 0},  {0, 939, 0}, {0, 1220, 0}, {0, 1244, 1}, {3, 1167, 0}};
+    static const int cases[][3] = {{3, 1016, 0}, {2, 638, 1},  {3, 721, 0},  {3, 721, 1},  {0, 517, 1}, {3, 600, 0},
+                                   {0, 939, 0},  {0, 1220, 0}, {0, 1244, 1}, {3, 1167, 0}, {3, 1364, 0}};
     grey_cases("bridges off the backdrop", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
