@@ -1407,6 +1407,29 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
     return cnt;
 }
 
+/* The edge of a sharp luminance step along a profile lu (sample k at step * (k + k0) px
+ * along the outward normal, k0 < 0: sample 0 the innermost) that leaves the backdrop's
+ * level lb at sample foot, going in: its sign the sample's 1 px past the foot, it rises
+ * 20/255 or more by 6 px past the foot (by the innermost sample, if that is nearer), and
+ * its steepest 1 px in the 3 px past the foot rises 0.24 of that or more (a band's
+ * falloff into the body's shading is gradual). Returns the half-level crossing of its
+ * first 2 px (in px along the normal), or 0 where there is none; foot must be 6 or more. */
+static double sharp_step(const float *lu, int foot, float lb, double step, int k0)
+{
+    const float SHARP = 0.24f, RISE = 20.0f / 255;
+    const float sg = lu[foot - 2] > lb ? 1.0f : -1.0f, rise = sg * (lu[foot >= 12 ? foot - 12 : 0] - lb);
+    float steep = 0;
+    for (int k = foot + 1; k >= foot - 4; k--)
+        steep = fmaxf(steep, sg * (lu[k - 2] - lu[k]));
+    if (rise < RISE || steep < SHARP * rise)
+        return 0;
+    const float half = lb + 0.5f * (lu[foot - 4] - lb);
+    for (int k = foot + 1; k > foot - 4; k--)
+        if (sg * (lu[k] - half) <= 0 && sg * (lu[k - 1] - half) > 0)
+            return step * (k + k0 - (half - lu[k]) / (lu[k - 1] - lu[k]));
+    return 0;
+}
+
 /* After the bridges: where a bridge's curve passes out over the backdrop from points
  * that lay on the outline's own sharp step, those points were the outline (coupe 1016's
  * tail under a long reach's chord from the roof: 3.7 px out over a visible edge). On the
@@ -1454,8 +1477,13 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
     if (!off)
         return 0;
     const double orient = orientation(xy, n), ymid = y_middle(xy, n), step = 0.5;
-    enum { K0 = -28, K1 = 8, KB = 4, NK = K1 - K0 + 1, W = 48 }; /* samples at step * k: -14 to 4 px; the backdrop from KB on */
-    const float SHARP = 0.24f;
+    enum {
+        K0 = -28,
+        K1 = 8,
+        KB = 4,
+        NK = K1 - K0 + 1,
+        W = 48
+    };         /* samples at step * k: -14 to 4 px; the backdrop from KB on */
     double db; /* squared distances */
     size_t pj = nearest_near(pre, npre, 0, (long)npre, xy[0], xy[1], &db); /* followed along the contour */
     for (size_t i = 0; i < n; i++) {
@@ -1488,22 +1516,9 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
             }
         if (foot < 0 || (foot + K0) * step > -1.0 || (foot + K0) * step < -6.0)
             continue;
-        const float sg = pr[foot - 2] > lb ? 1.0f : -1.0f, rise = sg * (pr[foot - 12] - lb);
-        float steep = 0;
-        for (int k = foot + 1; k >= foot - 4; k--)
-            steep = fmaxf(steep, sg * (pr[k - 2] - pr[k]));
-        if (rise < 20.0f / 255 || steep < SHARP * rise)
+        const double e = sharp_step(pr, foot, lb, step, K0);
+        if (e == 0)
             continue;
-        const float half = lb + 0.5f * (pr[foot - 4] - lb);
-        int q = -1;
-        for (int k = foot + 1; k > foot - 4; k--)
-            if (sg * (pr[k] - half) <= 0 && sg * (pr[k - 1] - half) > 0) {
-                q = k;
-                break;
-            }
-        if (q < 0)
-            continue;
-        const double e = step * (q + K0 - (half - pr[q]) / (pr[q - 1] - pr[q]));
         double de;
         nearest_near(pre, npre, pj, W, x + e * nx, y + e * ny, &de);
         if (de > 1.0)
@@ -1720,8 +1735,7 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
  * apply_moves. Returns their count. */
 static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy)
 {
-    const float CHROMA_MIN = 3.5f / 255, LUMA_TOL = 4.0f / 255, STEP_CHROMA = 0.35f, STEP_RISE = 20.0f / 255,
-                STEP_SHARP = 0.24f;
+    const float CHROMA_MIN = 3.5f / 255, LUMA_TOL = 4.0f / 255, STEP_CHROMA = 0.35f;
     if (n < 8 || nc < 3)
         return 0;
     double *off = calloc(2 * n, sizeof *off);
@@ -1793,18 +1807,8 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
         double e = 0;
         if (q >= 0 && ok && q <= -3 - K0) /* the crossing 1.25 px in at least (below) */
             e = step * (q + K0 + (pr[q] - 0.5f) / (pr[q] - pr[q + 1] + 1e-12f));
-        else if (q < 0 && kl >= 6 && back) { /* a sharp step, the backdrop's chroma out to it */
-            const float sgn = lu[kl] > lb ? 1.0f : -1.0f, rise = sgn * (lu[kl >= 12 ? kl - 12 : 0] - lb);
-            float steep = 0;
-            for (int k = kl + 1; k >= kl - 4; k--)
-                steep = fmaxf(steep, sgn * (lu[k - 2] - lu[k]));
-            if (rise >= STEP_RISE && steep >= STEP_SHARP * rise) {
-                const float half = lb + 0.5f * (lu[kl - 4] - lb);
-                for (int k = kl + 1; k > kl - 4 && e == 0; k--)
-                    if (sgn * (lu[k] - half) <= 0 && sgn * (lu[k - 1] - half) > 0)
-                        e = step * (k + K0 - (half - lu[k]) / (lu[k - 1] - lu[k]));
-            }
-        }
+        else if (q < 0 && kl >= 6 && back) /* a sharp step, the backdrop's chroma out to it */
+            e = sharp_step(lu, kl, lb, step, K0);
         if (e > -1.25 || e < -6)
             continue;
         off[2 * i] = e * nx;
