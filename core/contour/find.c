@@ -1477,13 +1477,8 @@ static size_t retreat_to_step(double *xy, size_t n, const double *pre, size_t np
     if (!off)
         return 0;
     const double orient = orientation(xy, n), ymid = y_middle(xy, n), step = 0.5;
-    enum {
-        K0 = -28,
-        K1 = 8,
-        KB = 4,
-        NK = K1 - K0 + 1,
-        W = 48
-    };         /* samples at step * k: -14 to 4 px; the backdrop from KB on */
+    /* samples at step * k: -14 to 4 px; the backdrop from KB on */
+    enum { K0 = -28, K1 = 8, KB = 4, NK = K1 - K0 + 1, W = 48 };
     double db; /* squared distances */
     size_t pj = nearest_near(pre, npre, 0, (long)npre, xy[0], xy[1], &db); /* followed along the contour */
     for (size_t i = 0; i < n; i++) {
