@@ -150,7 +150,7 @@ static void morph_square(unsigned char *m, int w, int h, int r, int grow, unsign
 }
 
 /* the k-th smallest of n floats (reorders them): Hoare's selection, O(n) expected */
-static float select_kth(float *a, size_t n, size_t k)
+static float quickselect(float *a, size_t n, size_t k)
 {
     size_t lo = 0, hi = n - 1;
     while (lo < hi) {
@@ -179,6 +179,48 @@ static float select_kth(float *a, size_t n, size_t k)
             break;
     }
     return a[k];
+}
+
+/* a float's bits as an unsigned key that orders as the floats do (-0 just below +0) */
+static inline uint32_t float_key(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    return b ^ ((uint32_t) - (int32_t)(b >> 31) | 0x80000000u);
+}
+
+/* the k-th smallest of n floats (k < n; reorders them). Many (a border's 30 000 pixels):
+ * a radix selection, three passes over the keys' digits (11, 11 and 10 bits), each
+ * keeping only the bucket that holds the k-th at the front; a branchy partition
+ * mispredicts on every other element there. The same value as quickselect's (a zero's
+ * sign aside). */
+static float select_kth(float *a, size_t n, size_t k)
+{
+    if (n < 2048)
+        return quickselect(a, n, k);
+    static const int shift[3] = {21, 10, 0}, bits[3] = {11, 11, 10};
+    size_t m = n;
+    for (int pass = 0; pass < 3 && m > 1; pass++) {
+        size_t hist[2048] = {0};
+        const int sh = shift[pass];
+        const uint32_t dm = (1u << bits[pass]) - 1;
+        for (size_t i = 0; i < m; i++)
+            hist[(float_key(a[i]) >> sh) & dm]++;
+        uint32_t d = 0;
+        size_t below = 0;
+        while (below + hist[d] <= k)
+            below += hist[d++];
+        k -= below;
+        size_t kept = 0;
+        for (size_t i = 0; i < m; i++)
+            if (((float_key(a[i]) >> sh) & dm) == d) {
+                float t = a[kept];
+                a[kept++] = a[i];
+                a[i] = t;
+            }
+        m = kept;
+    }
+    return a[k]; /* the bucket's keys, and so its floats, are all the same */
 }
 
 /* The soft shadow a model casts on the floor differs from the backdrop and so lands in
@@ -1892,7 +1934,8 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
             hmax = h;
             ap = q;
         }
-        hmin = fmin(hmin, h);
+        if (h < hmin) /* (a plain compare: fmin is a call, in the innermost loop) */
+            hmin = h;
     }
     if (hmax < H_MIN || hmax < RATIO * c || hmin < -OUT_TOL)
         return 0;
@@ -1984,18 +2027,35 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
         return 0;
     ux /= c;
     uy /= c;
-    double nx = orient * uy, ny = -orient * ux, hmax = 0, hmin = 0;
-    size_t ap = i;
-    for (size_t q = i + 1; q < j; q++) {
-        double h = (xy[2 * q] - xy[2 * i]) * nx + (xy[2 * q + 1] - xy[2 * i + 1]) * ny;
-        if (h > hmax) {
-            hmax = h;
-            ap = q;
+    const double nx = orient * uy, ny = -orient * ux, x0 = xy[2 * i], y0 = xy[2 * i + 1];
+    /* the run's extent across the chord (the innermost loop of drop_spikes: two
+     * running maxima and minima, plain compares, no index), then the apex, the first
+     * point at the maximum, only for a run that passes */
+    double hmax = 0, hmin = 0, hmax2 = 0, hmin2 = 0;
+    {
+        size_t q = i + 1;
+        for (; q + 1 < j; q += 2) {
+            double h = (xy[2 * q] - x0) * nx + (xy[2 * q + 1] - y0) * ny;
+            double h2 = (xy[2 * q + 2] - x0) * nx + (xy[2 * q + 3] - y0) * ny;
+            hmax = h > hmax ? h : hmax;
+            hmin = h < hmin ? h : hmin;
+            hmax2 = h2 > hmax2 ? h2 : hmax2;
+            hmin2 = h2 < hmin2 ? h2 : hmin2;
         }
-        hmin = fmin(hmin, h);
+        if (q < j) {
+            double h = (xy[2 * q] - x0) * nx + (xy[2 * q + 1] - y0) * ny;
+            hmax = h > hmax ? h : hmax;
+            hmin = h < hmin ? h : hmin;
+        }
     }
+    hmax = hmax2 > hmax ? hmax2 : hmax;
+    hmin = hmin2 < hmin ? hmin2 : hmin;
     if (hmax < k_->h_lo || hmax > k_->h_hi || hmax < BULGE_RATIO * c || hmin < -JOG_IN)
         return 0;
+    size_t ap = i; /* (hmax > 0 is one of the run's own h, computed alike) */
+    if (hmax > 0)
+        for (ap = i + 1; (xy[2 * ap] - x0) * nx + (xy[2 * ap + 1] - y0) * ny != hmax;)
+            ap++;
     if (hmin >= -0.5 && j - i - 1 > k_->plain_max)
         return 0; /* past plain_max points only a jog */
     /* the flanks: the 5 points before the run (those already kept, i's copy last, or
@@ -3168,22 +3228,27 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         float dmax = 0;
         /* without a plate, the model is written into the plate's planes (for the shadow) */
 #pragma omp parallel for schedule(static) reduction(max : dmax)
-        for (int y = 0; y < h; y++)
+        for (int y = 0; y < h; y++) {
+            const size_t o = (size_t)y * w;
+            for (int c = 0; c < nc && !bg; c++) { /* (row by row, channel by channel: plain loops that vectorise) */
+                const double l = row_l[(size_t)c * h + y], r = row_r[(size_t)c * h + y];
+                const float *cp = colp + (size_t)c * w;
+                float *b = wb[c].data + o;
+                for (int x = 0; x < w; x++) {
+                    double tx = (double)x / (w - 1);
+                    b[x] = (float)((1 - tx) * l + tx * r + cp[x]);
+                }
+            }
             for (int x = 0; x < w; x++) {
-                size_t i = (size_t)y * w + x;
-                double tx = (double)x / (w - 1);
                 float d2 = 0;
                 for (int c = 0; c < nc; c++) {
-                    if (!bg)
-                        wb[c].data[i] = (float)((1 - tx) * row_l[(size_t)c * h + y] + tx * row_r[(size_t)c * h + y] +
-                                                colp[(size_t)c * w + x]);
-                    float d = wc[c].data[i] - wb[c].data[i];
+                    float d = wc[c].data[o + x] - wb[c].data[o + x];
                     d2 += d * d;
                 }
-                D.data[i] = sqrtf(d2);
-                if (D.data[i] > dmax)
-                    dmax = D.data[i];
+                D.data[o + x] = sqrtf(d2);
+                dmax = D.data[o + x] > dmax ? D.data[o + x] : dmax;
             }
+        }
         if (dmax < 0.03f) { /* nothing differs from the backdrop by 3 % */
             st = MC_ERR_NUMERIC;
             goto done;

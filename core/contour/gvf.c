@@ -142,18 +142,29 @@ MC_VEC static void jacobi_row(const float *restrict u, const float *restrict un,
     o[w - 1] = (1 - OMEGA) * u[w - 1] + OMEGA * (r[w - 1] + mu * (2 * u[w - 2] + un[w - 1] + us[w - 1])) * id[w - 1];
 }
 
+static inline void jacobi_rows(const level *L, int y)
+{
+    const int w = L->w, h = L->h, ym = mir(y - 1, h), yp = mir(y + 1, h);
+    const float mu = (float)L->mu;
+    size_t o = (size_t)y * w;
+    jacobi_row(L->u + o, L->u + (size_t)ym * w, L->u + (size_t)yp * w, L->ru + o, L->id + o, L->eu + o, w, mu);
+    jacobi_row(L->v + o, L->v + (size_t)ym * w, L->v + (size_t)yp * w, L->rv + o, L->id + o, L->ev + o, w, mu);
+}
+
+/* (each loop over a level's rows has a plain serial twin: a parallel region costs a
+ * microsecond or more even when its if clause keeps it on one thread, and the coarse
+ * levels' sweeps are that short; the coarsest one's 60 sweeps took 0.15 ms a cycle) */
 static void smooth_jacobi(level *L, int sweeps)
 {
     const int w = L->w, h = L->h;
-    const float mu = (float)L->mu;
     for (int s = 0; s < sweeps; s++) {
-#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
-        for (int y = 0; y < h; y++) {
-            const int ym = mir(y - 1, h), yp = mir(y + 1, h);
-            size_t o = (size_t)y * w;
-            jacobi_row(L->u + o, L->u + (size_t)ym * w, L->u + (size_t)yp * w, L->ru + o, L->id + o, L->eu + o, w, mu);
-            jacobi_row(L->v + o, L->v + (size_t)ym * w, L->v + (size_t)yp * w, L->rv + o, L->id + o, L->ev + o, w, mu);
-        }
+        if ((size_t)w * h > MC_GVF_PAR_CELLS) {
+#pragma omp parallel for schedule(static)
+            for (int y = 0; y < h; y++)
+                jacobi_rows(L, y);
+        } else
+            for (int y = 0; y < h; y++)
+                jacobi_rows(L, y);
         float *t = L->u;
         L->u = L->eu;
         L->eu = t;
@@ -174,29 +185,37 @@ static void smooth(level *L, int sweeps)
         smooth_gs(L, sweeps);
 }
 
+static inline void gs_row(const level *L, int colour, int y)
+{
+    const int w = L->w, h = L->h, ym = mir(y - 1, h), yp = mir(y + 1, h);
+    const float mu = (float)L->mu;
+    float *u = L->u + (size_t)y * w, *v = L->v + (size_t)y * w;
+    const float *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
+    const float *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
+    const float *id = L->id + (size_t)y * w, *ru = L->ru + (size_t)y * w, *rv = L->rv + (size_t)y * w;
+    int x = (y + colour) & 1;
+    if (x == 0) {
+        gs_point(u, v, un, us, vn, vs, id, ru, rv, 0, mir(-1, w), mir(1, w), mu);
+        x = 2;
+    }
+    for (; x < w - 1; x += 2)
+        gs_point(u, v, un, us, vn, vs, id, ru, rv, x, x - 1, x + 1, mu);
+    if (x == w - 1)
+        gs_point(u, v, un, us, vn, vs, id, ru, rv, x, mir(x - 1, w), mir(x + 1, w), mu);
+}
+
 static void smooth_gs(level *L, int sweeps)
 {
     const int w = L->w, h = L->h;
-    const float mu = (float)L->mu;
     for (int s = 0; s < sweeps; s++)
         for (int colour = 0; colour < 2; colour++) {
-#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
-            for (int y = 0; y < h; y++) {
-                const int ym = mir(y - 1, h), yp = mir(y + 1, h);
-                float *u = L->u + (size_t)y * w, *v = L->v + (size_t)y * w;
-                const float *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
-                const float *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
-                const float *id = L->id + (size_t)y * w, *ru = L->ru + (size_t)y * w, *rv = L->rv + (size_t)y * w;
-                int x = (y + colour) & 1;
-                if (x == 0) {
-                    gs_point(u, v, un, us, vn, vs, id, ru, rv, 0, mir(-1, w), mir(1, w), mu);
-                    x = 2;
-                }
-                for (; x < w - 1; x += 2)
-                    gs_point(u, v, un, us, vn, vs, id, ru, rv, x, x - 1, x + 1, mu);
-                if (x == w - 1)
-                    gs_point(u, v, un, us, vn, vs, id, ru, rv, x, mir(x - 1, w), mir(x + 1, w), mu);
-            }
+            if ((size_t)w * h > MC_GVF_PAR_CELLS) {
+#pragma omp parallel for schedule(static)
+                for (int y = 0; y < h; y++)
+                    gs_row(L, colour, y);
+            } else
+                for (int y = 0; y < h; y++)
+                    gs_row(L, colour, y);
         }
 }
 
@@ -211,77 +230,98 @@ MC_VEC static void residual_row(const float *restrict u, const float *restrict u
 
 /* residuals into eu, ev; with want_max, returns max |r| / diagonal (the change one
  * Jacobi sweep would make), else 0 */
-static double residual(level *L, int want_max)
+static inline float residual_rows(const level *L, int y, int want_max)
 {
     const int w = L->w, h = L->h;
     const float mu = (float)L->mu;
-    double worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst) if ((size_t)w * h > MC_GVF_PAR_CELLS)
-    for (int y = 0; y < h; y++) {
-        const int ym = mir(y - 1, h), yp = mir(y + 1, h);
-        const size_t o = (size_t)y * w;
-        const float *u = L->u + o, *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
-        const float *v = L->v + o, *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
-        const float *b = L->b + o, *ru = L->ru + o, *rv = L->rv + o, *id = L->id + o;
-        float *eu = L->eu + o, *ev = L->ev + o;
-        float rowmax = 0;
-        /* the two border columns with their mirrored neighbours, then the interior as
-         * one straight loop the compiler vectorises */
-        for (int e = 0; e < 2; e++) {
-            int x = e ? w - 1 : 0, xm = x > 0 ? x - 1 : mir(-1, w), xp = x + 1 < w ? x + 1 : mir(w, w);
-            float d = b[x] + 4 * mu;
-            float a = ru[x] - d * u[x] + mu * (u[xm] + u[xp] + un[x] + us[x]);
-            float c = rv[x] - d * v[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x]);
-            eu[x] = a;
-            ev[x] = c;
-            float q = fmaxf(fabsf(a), fabsf(c)) * id[x];
-            rowmax = q > rowmax ? q : rowmax;
-        }
-        residual_row(u, un, us, b, ru, eu, w, mu);
-        residual_row(v, vn, vs, b, rv, ev, w, mu);
-        if (want_max) {
-            /* the largest |r| / diagonal of the row: non-negative floats order as their
-             * bit patterns do, and an integer max vectorises where a float one would not */
-            int32_t best = 0;
-            for (int x = 1; x < w - 1; x++) {
-                float qa = fabsf(eu[x]) * id[x], qc = fabsf(ev[x]) * id[x];
-                int32_t ia, ic;
-                memcpy(&ia, &qa, sizeof ia);
-                memcpy(&ic, &qc, sizeof ic);
-                int32_t m = ia > ic ? ia : ic;
-                best = m > best ? m : best;
-            }
-            float fb;
-            memcpy(&fb, &best, sizeof fb);
-            rowmax = fb > rowmax ? fb : rowmax;
-        }
-        if (want_max && rowmax > worst)
-            worst = rowmax;
+    const int ym = mir(y - 1, h), yp = mir(y + 1, h);
+    const size_t o = (size_t)y * w;
+    const float *u = L->u + o, *un = L->u + (size_t)ym * w, *us = L->u + (size_t)yp * w;
+    const float *v = L->v + o, *vn = L->v + (size_t)ym * w, *vs = L->v + (size_t)yp * w;
+    const float *b = L->b + o, *ru = L->ru + o, *rv = L->rv + o, *id = L->id + o;
+    float *eu = L->eu + o, *ev = L->ev + o;
+    float rowmax = 0;
+    /* the two border columns with their mirrored neighbours, then the interior as
+     * one straight loop the compiler vectorises */
+    for (int e = 0; e < 2; e++) {
+        int x = e ? w - 1 : 0, xm = x > 0 ? x - 1 : mir(-1, w), xp = x + 1 < w ? x + 1 : mir(w, w);
+        float d = b[x] + 4 * mu;
+        float a = ru[x] - d * u[x] + mu * (u[xm] + u[xp] + un[x] + us[x]);
+        float c = rv[x] - d * v[x] + mu * (v[xm] + v[xp] + vn[x] + vs[x]);
+        eu[x] = a;
+        ev[x] = c;
+        float q = fmaxf(fabsf(a), fabsf(c)) * id[x];
+        rowmax = q > rowmax ? q : rowmax;
     }
+    residual_row(u, un, us, b, ru, eu, w, mu);
+    residual_row(v, vn, vs, b, rv, ev, w, mu);
+    if (want_max) {
+        /* the largest |r| / diagonal of the row: non-negative floats order as their
+         * bit patterns do, and an integer max vectorises where a float one would not */
+        int32_t best = 0;
+        for (int x = 1; x < w - 1; x++) {
+            float qa = fabsf(eu[x]) * id[x], qc = fabsf(ev[x]) * id[x];
+            int32_t ia, ic;
+            memcpy(&ia, &qa, sizeof ia);
+            memcpy(&ic, &qc, sizeof ic);
+            int32_t m = ia > ic ? ia : ic;
+            best = m > best ? m : best;
+        }
+        float fb;
+        memcpy(&fb, &best, sizeof fb);
+        rowmax = fb > rowmax ? fb : rowmax;
+    }
+    return rowmax;
+}
+
+static double residual(level *L, int want_max)
+{
+    double worst = 0;
+    if ((size_t)L->w * L->h > MC_GVF_PAR_CELLS) {
+#pragma omp parallel for schedule(static) reduction(max : worst)
+        for (int y = 0; y < L->h; y++) {
+            float rowmax = residual_rows(L, y, want_max);
+            if (want_max && rowmax > worst)
+                worst = rowmax;
+        }
+    } else
+        for (int y = 0; y < L->h; y++) {
+            float rowmax = residual_rows(L, y, want_max);
+            if (want_max && rowmax > worst)
+                worst = rowmax;
+        }
     return worst;
 }
 
 /* average of the (up to) four fine cells under each coarse cell */
+static inline void restrict_row(const float *fine, int fw, int fh, float *coarse, int cw, int Y)
+{
+    const float *r0 = fine + (size_t)(2 * Y) * fw;
+    float *out = coarse + (size_t)Y * cw;
+    int full = fw / 2; /* coarse cells with two fine columns */
+    if (2 * Y + 1 < fh) {
+        const float *r1 = r0 + fw;
+        for (int X = 0; X < full; X++)
+            out[X] = (r0[2 * X] + r0[2 * X + 1] + r1[2 * X] + r1[2 * X + 1]) / 4;
+        if (full < cw)
+            out[full] = (r0[2 * full] + r1[2 * full]) / 2;
+    } else {
+        for (int X = 0; X < full; X++)
+            out[X] = (r0[2 * X] + r0[2 * X + 1]) / 2;
+        if (full < cw)
+            out[full] = r0[2 * full];
+    }
+}
+
 static void restrict_to(const float *fine, int fw, int fh, float *coarse, int cw, int ch)
 {
-#pragma omp parallel for schedule(static) if ((size_t)cw * ch > MC_GVF_PAR_CELLS)
-    for (int Y = 0; Y < ch; Y++) {
-        const float *r0 = fine + (size_t)(2 * Y) * fw;
-        float *out = coarse + (size_t)Y * cw;
-        int full = fw / 2; /* coarse cells with two fine columns */
-        if (2 * Y + 1 < fh) {
-            const float *r1 = r0 + fw;
-            for (int X = 0; X < full; X++)
-                out[X] = (r0[2 * X] + r0[2 * X + 1] + r1[2 * X] + r1[2 * X + 1]) / 4;
-            if (full < cw)
-                out[full] = (r0[2 * full] + r1[2 * full]) / 2;
-        } else {
-            for (int X = 0; X < full; X++)
-                out[X] = (r0[2 * X] + r0[2 * X + 1]) / 2;
-            if (full < cw)
-                out[full] = r0[2 * full];
-        }
-    }
+    if ((size_t)cw * ch > MC_GVF_PAR_CELLS) {
+#pragma omp parallel for schedule(static)
+        for (int Y = 0; Y < ch; Y++)
+            restrict_row(fine, fw, fh, coarse, cw, Y);
+    } else
+        for (int Y = 0; Y < ch; Y++)
+            restrict_row(fine, fw, fh, coarse, cw, Y);
 }
 
 /* bilinear interpolation of a cell-centred coarse plane, added to the fine one: fine
@@ -297,34 +337,42 @@ static void prolong_tables(level *L, int cw)
     }
 }
 
-static void prolong_add(const level *L, const float *coarse, int cw, int ch, float *fine, int fw, int fh)
+static inline void prolong_row(const level *L, const float *coarse, int cw, int ch, float *fine, int fw, int y)
 {
     const int *xa = L->xa, *xb = L->xb;
     const float *tx = L->tx;
-#pragma omp parallel for schedule(static) if ((size_t)fw * fh > MC_GVF_PAR_CELLS)
-    for (int y = 0; y < fh; y++) {
-        int Y = y >> 1, lo = (y & 1) ? Y : Y - 1;
-        float ty = (y & 1) ? 0.25f : 0.75f;
-        int ya = lo < 0 ? 0 : lo >= ch ? ch - 1 : lo, yb = lo + 1 >= ch ? ch - 1 : lo + 1 < 0 ? 0 : lo + 1;
-        const float *ra = coarse + (size_t)ya * cw, *rb = coarse + (size_t)yb * cw;
-        float *out = fine + (size_t)y * fw;
-        /* the inner columns in pairs (2X takes X-1 and X, 2X+1 takes X and X+1: the
-         * tables' values there), as a plain loop; the border columns by the tables */
-        int inner_end = cw >= 3 ? 2 * (cw - 1) : 0;
-        for (int X = 1; X < cw - 1; X++) {
-            float a0 = ra[X - 1] + 0.75f * (ra[X] - ra[X - 1]), b0 = rb[X - 1] + 0.75f * (rb[X] - rb[X - 1]);
-            float a1 = ra[X] + 0.25f * (ra[X + 1] - ra[X]), b1 = rb[X] + 0.25f * (rb[X + 1] - rb[X]);
-            out[2 * X] += a0 + ty * (b0 - a0);
-            out[2 * X + 1] += a1 + ty * (b1 - a1);
-        }
-        for (int x = 0; x < fw; x++) {
-            if (x == 2 && inner_end)
-                x = inner_end;
-            float a = ra[xa[x]] + tx[x] * (ra[xb[x]] - ra[xa[x]]);
-            float b = rb[xa[x]] + tx[x] * (rb[xb[x]] - rb[xa[x]]);
-            out[x] += a + ty * (b - a);
-        }
+    int Y = y >> 1, lo = (y & 1) ? Y : Y - 1;
+    float ty = (y & 1) ? 0.25f : 0.75f;
+    int ya = lo < 0 ? 0 : lo >= ch ? ch - 1 : lo, yb = lo + 1 >= ch ? ch - 1 : lo + 1 < 0 ? 0 : lo + 1;
+    const float *ra = coarse + (size_t)ya * cw, *rb = coarse + (size_t)yb * cw;
+    float *out = fine + (size_t)y * fw;
+    /* the inner columns in pairs (2X takes X-1 and X, 2X+1 takes X and X+1: the
+     * tables' values there), as a plain loop; the border columns by the tables */
+    int inner_end = cw >= 3 ? 2 * (cw - 1) : 0;
+    for (int X = 1; X < cw - 1; X++) {
+        float a0 = ra[X - 1] + 0.75f * (ra[X] - ra[X - 1]), b0 = rb[X - 1] + 0.75f * (rb[X] - rb[X - 1]);
+        float a1 = ra[X] + 0.25f * (ra[X + 1] - ra[X]), b1 = rb[X] + 0.25f * (rb[X + 1] - rb[X]);
+        out[2 * X] += a0 + ty * (b0 - a0);
+        out[2 * X + 1] += a1 + ty * (b1 - a1);
     }
+    for (int x = 0; x < fw; x++) {
+        if (x == 2 && inner_end)
+            x = inner_end;
+        float a = ra[xa[x]] + tx[x] * (ra[xb[x]] - ra[xa[x]]);
+        float b = rb[xa[x]] + tx[x] * (rb[xb[x]] - rb[xa[x]]);
+        out[x] += a + ty * (b - a);
+    }
+}
+
+static void prolong_add(const level *L, const float *coarse, int cw, int ch, float *fine, int fw, int fh)
+{
+    if ((size_t)fw * fh > MC_GVF_PAR_CELLS) {
+#pragma omp parallel for schedule(static)
+        for (int y = 0; y < fh; y++)
+            prolong_row(L, coarse, cw, ch, fine, fw, y);
+    } else
+        for (int y = 0; y < fh; y++)
+            prolong_row(L, coarse, cw, ch, fine, fw, y);
 }
 
 static void vcycle(level *Ls, int l, int nl)
@@ -348,23 +396,41 @@ static void vcycle(level *Ls, int l, int nl)
 }
 
 /* fine level: b = |grad f|^2, right-hand sides b f_x, b f_y; start from (f_x, f_y) */
-static void fine_setup(const mc_plane *f, level *L0)
+static inline void setup_point(level *L0, const float *r, const float *rn, const float *rs, int x, int xm, int xp,
+                               size_t k)
+{
+    float gx = 0.5f * (r[xp] - r[xm]), gy = 0.5f * (rs[x] - rn[x]);
+    float b = gx * gx + gy * gy;
+    L0->b[k] = b;
+    L0->ru[k] = b * gx;
+    L0->rv[k] = b * gy;
+    L0->u[k] = gx;
+    L0->v[k] = gy;
+}
+
+/* (the border columns with the mirror, the interior as a plain loop) */
+MC_VEC static void setup_row(const mc_plane *f, level *L0, int y)
 {
     const int w = f->w, h = f->h;
-#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++) {
-            const float *r = f->data + (size_t)y * f->stride;
-            float gx = 0.5f * (r[mir(x + 1, w)] - r[mir(x - 1, w)]);
-            float gy = 0.5f * (f->data[(size_t)mir(y + 1, h) * f->stride + x] - f->data[(size_t)mir(y - 1, h) * f->stride + x]);
-            size_t k = (size_t)y * w + x;
-            float b = gx * gx + gy * gy;
-            L0->b[k] = b;
-            L0->ru[k] = b * gx;
-            L0->rv[k] = b * gy;
-            L0->u[k] = gx;
-            L0->v[k] = gy;
-        }
+    const float *r = f->data + (size_t)y * f->stride, *rn = f->data + (size_t)mir(y - 1, h) * f->stride,
+                *rs = f->data + (size_t)mir(y + 1, h) * f->stride;
+    const size_t o = (size_t)y * w;
+    setup_point(L0, r, rn, rs, 0, mir(-1, w), mir(1, w), o);
+    for (int x = 1; x < w - 1; x++)
+        setup_point(L0, r, rn, rs, x, x - 1, x + 1, o + (size_t)x);
+    if (w > 1)
+        setup_point(L0, r, rn, rs, w - 1, mir(w - 2, w), mir(w, w), o + (size_t)w - 1);
+}
+
+static void fine_setup(const mc_plane *f, level *L0)
+{
+    if ((size_t)f->w * f->h > MC_GVF_PAR_CELLS) {
+#pragma omp parallel for schedule(static)
+        for (int y = 0; y < f->h; y++)
+            setup_row(f, L0, y);
+    } else
+        for (int y = 0; y < f->h; y++)
+            setup_row(f, L0, y);
 }
 
 mc_status mc_gvf_jacobi(mc_plane *f, double mu, int sweeps, mc_plane *u, mc_plane *v, float *scratch)

@@ -9,15 +9,21 @@
 
 float mc_otsu_threshold(const mc_plane *p)
 {
-    double hist[256] = {0};
-    size_t n = 0;
-    for (int y = 0; y < p->h; y++)
+    /* counted in four integer histograms, pixel x into x % 4's: a backdrop puts most
+     * pixels in a few bins, and one histogram would wait on its last increment */
+    size_t part[4][256] = {{0}};
+    for (int y = 0; y < p->h; y++) {
+        const float *row = p->data + (size_t)y * p->stride;
         for (int x = 0; x < p->w; x++) {
-            float v = p->data[(size_t)y * p->stride + x];
-            int b = v <= 0 ? 0 : v >= 1 ? 255 : (int)(v * 255.0f + 0.5f);
-            hist[b]++;
-            n++;
+            float v = row[x];
+            int b = !(v > 0) ? 0 : v >= 1 ? 255 : (int)(v * 255.0f + 0.5f); /* (NaN: 0) */
+            part[x & 3][b]++;
         }
+    }
+    double hist[256];
+    for (int i = 0; i < 256; i++)
+        hist[i] = (double)(part[0][i] + part[1][i] + part[2][i] + part[3][i]);
+    size_t n = p->w > 0 && p->h > 0 ? (size_t)p->w * (size_t)p->h : 0;
     double sum = 0;
     for (int i = 0; i < 256; i++)
         sum += i * hist[i];
