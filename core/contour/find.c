@@ -120,31 +120,47 @@ static size_t close_slits(unsigned char *m, int w, int h, int gap, int len, unsi
  * separable running-count passes; tmp holds w * h bytes. */
 static void morph_square(unsigned char *m, int w, int h, int r, int grow, unsigned char *tmp)
 {
-    for (int y = 0; y < h; y++) { /* rows into tmp */
-        const unsigned char *row = m + (size_t)y * w;
-        int cnt = 0;
-        for (int x = 0; x < r && x < w; x++)
-            cnt += row[x];
-        for (int x = 0; x < w; x++) {
-            if (x + r < w)
-                cnt += row[x + r];
-            if (x - r - 1 >= 0)
-                cnt -= row[x - r - 1];
-            int lo = x - r < 0 ? 0 : x - r, hi = x + r >= w ? w - 1 : x + r;
-            tmp[(size_t)y * w + x] = grow ? cnt > 0 : cnt == hi - lo + 1;
+    const int par = (size_t)w * h >= 65536;
+#pragma omp parallel if (par)
+    {
+#pragma omp for schedule(static)
+        for (int y = 0; y < h; y++) { /* rows into tmp */
+            const unsigned char *row = m + (size_t)y * w;
+            int cnt = 0;
+            for (int x = 0; x < r && x < w; x++)
+                cnt += row[x];
+            for (int x = 0; x < w; x++) {
+                if (x + r < w)
+                    cnt += row[x + r];
+                if (x - r - 1 >= 0)
+                    cnt -= row[x - r - 1];
+                int lo = x - r < 0 ? 0 : x - r, hi = x + r >= w ? w - 1 : x + r;
+                tmp[(size_t)y * w + x] = grow ? cnt > 0 : cnt == hi - lo + 1;
+            }
         }
-    }
-    for (int x = 0; x < w; x++) { /* columns back into m */
-        int cnt = 0;
-        for (int y = 0; y < r && y < h; y++)
-            cnt += tmp[(size_t)y * w + x];
-        for (int y = 0; y < h; y++) {
-            if (y + r < h)
-                cnt += tmp[(size_t)(y + r) * w + x];
-            if (y - r - 1 >= 0)
-                cnt -= tmp[(size_t)(y - r - 1) * w + x];
-            int lo = y - r < 0 ? 0 : y - r, hi = y + r >= h ? h - 1 : y + r;
-            m[(size_t)y * w + x] = grow ? cnt > 0 : cnt == hi - lo + 1;
+        /* columns back into m: strips of 64, each row by row with a count per column
+         * (the same counts as a walk down each column, in the rows' order in memory) */
+#pragma omp for schedule(static)
+        for (int xs = 0; xs < w; xs += 64) {
+            const int nx = w - xs < 64 ? w - xs : 64;
+            int cnt[64] = {0};
+            for (int y = 0; y < r && y < h; y++)
+                for (int k = 0; k < nx; k++)
+                    cnt[k] += tmp[(size_t)y * w + xs + k];
+            for (int y = 0; y < h; y++) {
+                const unsigned char *add = y + r < h ? tmp + (size_t)(y + r) * w + xs : NULL,
+                                    *sub = y - r - 1 >= 0 ? tmp + (size_t)(y - r - 1) * w + xs : NULL;
+                const int lo = y - r < 0 ? 0 : y - r, hi = y + r >= h ? h - 1 : y + r, full = hi - lo + 1;
+                unsigned char *out = m + (size_t)y * w + xs;
+                if (add)
+                    for (int k = 0; k < nx; k++)
+                        cnt[k] += add[k];
+                if (sub)
+                    for (int k = 0; k < nx; k++)
+                        cnt[k] -= sub[k];
+                for (int k = 0; k < nx; k++)
+                    out[k] = grow ? cnt[k] > 0 : cnt[k] == full;
+            }
         }
     }
 }
@@ -1011,14 +1027,23 @@ static void signed_distance(const unsigned char *mask, int w, int h, int *dist, 
 {
     const int big = 1 << 28;
     int x0 = w, y0 = h, x1 = -1, y1 = -1;
-    for (int y = 0; y < h; y++)
-        for (int x = 0; x < w; x++)
-            if (mask[(size_t)y * w + x]) {
-                if (x < x0) x0 = x;
-                if (x > x1) x1 = x;
-                if (y < y0) y0 = y;
-                if (y > y1) y1 = y;
-            }
+    for (int y = 0; y < h; y++) { /* (each row's first and last pixel of the mask) */
+        const unsigned char *r = mask + (size_t)y * w;
+        int a = 0, b = w - 1;
+        while (a < w && !r[a])
+            a++;
+        if (a == w)
+            continue;
+        while (!r[b])
+            b--;
+        if (a < x0)
+            x0 = a;
+        if (b > x1)
+            x1 = b;
+        if (y < y0)
+            y0 = y;
+        y1 = y;
+    }
     for (size_t i = 0; i < (size_t)w * h; i++)
         out[i] = -1000.0f;
     if (x1 < 0)
@@ -1038,33 +1063,47 @@ static void signed_distance(const unsigned char *mask, int w, int h, int *dist, 
                           ? 2 /* ~ half a pixel in thirds */
                           : big;
         }
-    for (int y = y0; y <= y1; y++)
+    /* the two chamfer passes, each row in two steps: first what the row before (after)
+     * gives, a plain loop, then the chain along the row (the minimum is the same in
+     * any order) */
+    for (int y = y0; y <= y1; y++) {
+        const size_t o = (size_t)y * w;
+        if (y > y0)
+            for (int x = x0; x <= x1; x++) {
+                size_t i = o + x, j = i - (size_t)w;
+                int d = dist[i];
+                if (mask[j] == mask[i] && dist[j] + 3 < d) d = dist[j] + 3;
+                if (x > x0 && mask[j - 1] == mask[i] && dist[j - 1] + 4 < d) d = dist[j - 1] + 4;
+                if (x < x1 && mask[j + 1] == mask[i] && dist[j + 1] + 4 < d) d = dist[j + 1] + 4;
+                dist[i] = d;
+            }
+        for (int x = x0 + 1; x <= x1; x++) {
+            size_t i = o + x;
+            if (mask[i - 1] == mask[i] && dist[i - 1] + 3 < dist[i])
+                dist[i] = dist[i - 1] + 3;
+        }
+    }
+    for (int y = y1; y >= y0; y--) {
+        const size_t o = (size_t)y * w;
+        if (y < y1)
+            for (int x = x1; x >= x0; x--) {
+                size_t i = o + x, j = i + (size_t)w;
+                int d = dist[i];
+                if (mask[j] == mask[i] && dist[j] + 3 < d) d = dist[j] + 3;
+                if (x < x1 && mask[j + 1] == mask[i] && dist[j + 1] + 4 < d) d = dist[j + 1] + 4;
+                if (x > x0 && mask[j - 1] == mask[i] && dist[j - 1] + 4 < d) d = dist[j - 1] + 4;
+                dist[i] = d;
+            }
+        for (int x = x1 - 1; x >= x0; x--) {
+            size_t i = o + x;
+            if (mask[i + 1] == mask[i] && dist[i + 1] + 3 < dist[i])
+                dist[i] = dist[i + 1] + 3;
+        }
         for (int x = x0; x <= x1; x++) {
-            size_t i = (size_t)y * w + x;
-            int d = dist[i];
-            if (x > x0 && mask[i - 1] == mask[i] && dist[i - 1] + 3 < d) d = dist[i - 1] + 3;
-            if (y > y0) {
-                size_t j = i - (size_t)w;
-                if (mask[j] == mask[i] && dist[j] + 3 < d) d = dist[j] + 3;
-                if (x > x0 && mask[j - 1] == mask[i] && dist[j - 1] + 4 < d) d = dist[j - 1] + 4;
-                if (x < x1 && mask[j + 1] == mask[i] && dist[j + 1] + 4 < d) d = dist[j + 1] + 4;
-            }
-            dist[i] = d;
+            size_t i = o + x;
+            out[i] = (mask[i] ? 1.0f : -1.0f) * (dist[i] >= big ? 1000.0f : dist[i] / 3.0f);
         }
-    for (int y = y1; y >= y0; y--)
-        for (int x = x1; x >= x0; x--) {
-            size_t i = (size_t)y * w + x;
-            int d = dist[i];
-            if (x < x1 && mask[i + 1] == mask[i] && dist[i + 1] + 3 < d) d = dist[i + 1] + 3;
-            if (y < y1) {
-                size_t j = i + (size_t)w;
-                if (mask[j] == mask[i] && dist[j] + 3 < d) d = dist[j] + 3;
-                if (x < x1 && mask[j + 1] == mask[i] && dist[j + 1] + 4 < d) d = dist[j + 1] + 4;
-                if (x > x0 && mask[j - 1] == mask[i] && dist[j - 1] + 4 < d) d = dist[j - 1] + 4;
-            }
-            dist[i] = d;
-            out[i] = (mask[i] ? 1.0f : -1.0f) * (d >= big ? 1000.0f : d / 3.0f);
-        }
+    }
 }
 
 /* The polished contour onto the chroma edges that clear_pocket_edges found (snap:
@@ -3258,10 +3297,18 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         /* the border's residual level: the median over the border pixels the fit kept,
          * doubled (about the 90th percentile of a half-normal) */
         size_t cnt = 0;
-        for (int y = 0; y < h; y++)
-            for (int x = 0; x < w; x++)
-                if (x < bw || y < mh || x >= w - bw || y >= h - mh)
-                    scratch[cnt++] = D.data[(size_t)y * w + x];
+        for (int y = 0; y < h; y++) { /* (the median takes them in any order) */
+            const float *r = D.data + (size_t)y * w;
+            if (y < mh || y >= h - mh) {
+                memcpy(scratch + cnt, r, sizeof(float) * (size_t)w);
+                cnt += (size_t)w;
+            } else { /* the margins: x < bw, and x >= w - bw */
+                const int a = bw < w ? bw : w, b = w - bw > a ? w - bw : a;
+                memcpy(scratch + cnt, r, sizeof(float) * (size_t)a);
+                memcpy(scratch + cnt + a, r + b, sizeof(float) * (size_t)(w - b));
+                cnt += (size_t)a + (size_t)(w - b);
+            }
+        }
         float noise = 0;
         if (cnt)
             noise = 2 * select_kth(scratch, cnt, cnt / 2);

@@ -2,17 +2,66 @@
  * colour edge map (Di Zenzo's structure tensor) and normalisation. Depends on
  * mc/contour.h and libm. */
 #include "mc/contour.h"
+#include "vec.h"
 
 #include <math.h>
 #include <string.h>
 
 #define PX(p, x, y) ((p)->data[(size_t)(y) * (p)->stride + (size_t)(x)])
 
+/* one output row of a resize to a half or a third of the width: output column k
+ * reads source columns step k + off and the next, with the weight tx (0.5 or 0), as the
+ * table of the general case gives them; plain loops (and an AVX2 clone) */
+MC_VEC static void resize_row_half(const float *restrict r0, const float *restrict r1, float *restrict o, int n,
+                                   float tx, float ty)
+{
+    for (int k = 0; k < n; k++) {
+        float a = r0[2 * k] + tx * (r0[2 * k + 1] - r0[2 * k]);
+        float b = r1[2 * k] + tx * (r1[2 * k + 1] - r1[2 * k]);
+        o[k] = a + ty * (b - a);
+    }
+}
+
+MC_VEC static void resize_row_third(const float *restrict r0, const float *restrict r1, float *restrict o, int n,
+                                    float tx, float ty)
+{
+    for (int k = 0; k < n; k++) {
+        float a = r0[3 * k + 1] + tx * (r0[3 * k + 2] - r0[3 * k + 1]);
+        float b = r1[3 * k + 1] + tx * (r1[3 * k + 2] - r1[3 * k + 1]);
+        o[k] = a + ty * (b - a);
+    }
+}
+
 mc_status mc_plane_resize(const mc_plane *s, mc_plane *d)
 {
     if (!s || !d || s->w < 1 || s->h < 1 || d->w < 1 || d->h < 1 || !s->data || !d->data)
         return MC_ERR_INVALID_ARG;
     double sx = (double)s->w / d->w, sy = (double)s->h / d->h;
+    /* to a half or a third of the width (1280 or 1920 to 640 columns), the columns'
+     * pairs are regular: column k reads 2k and 2k + 1 at 0.5 (the half), 3k + 1 and
+     * 3k + 2 at 0 (the third), as the table below would give */
+    const int step = s->w == 2 * d->w ? 2 : s->w == 3 * d->w ? 3 : 0;
+    if (step) {
+        const float tx = (float)(((0 + 0.5) * sx - 0.5) - (step == 2 ? 0 : 1));
+#pragma omp parallel for schedule(static)
+        for (int y = 0; y < d->h; y++) {
+            double fy = (y + 0.5) * sy - 0.5;
+            if (fy < 0)
+                fy = 0;
+            int y0 = (int)fy;
+            if (y0 > s->h - 1)
+                y0 = s->h - 1;
+            int y1 = y0 + 1 < s->h ? y0 + 1 : s->h - 1;
+            float ty = (float)(fy - y0);
+            const float *r0 = s->data + (size_t)y0 * s->stride, *r1 = s->data + (size_t)y1 * s->stride;
+            float *o = d->data + (size_t)y * d->stride;
+            if (step == 2)
+                resize_row_half(r0, r1, o, d->w, tx, ty);
+            else
+                resize_row_third(r0, r1, o, d->w, tx, ty);
+        }
+        return MC_OK;
+    }
     /* the columns' source pair and weight are the same on every row: a table, for a
      * block of columns at a time (on the stack, nothing allocated per frame) */
     enum { BLOCK = 1024 };
@@ -62,6 +111,38 @@ static int mirror(int i, int n)
     return i;
 }
 
+/* o[x] = sum over the taps i of k[i + r] src[x + i], for x in [x0, x1), summed in
+ * the taps' order: a plain loop over x per tap (an AVX2 clone where the processor has
+ * it, the same sums) */
+MC_VEC static void taps_row(const float *restrict src, float *restrict o, const float *restrict k, int r, int x0,
+                            int x1)
+{
+    for (int x = x0; x < x1; x++)
+        o[x] = 0;
+    for (int i = -r; i <= r; i++) {
+        const float kk = k[i + r], *s = src + i;
+        for (int x = x0; x < x1; x++)
+            o[x] += kk * s[x];
+    }
+}
+
+static int mirror(int i, int n);
+
+/* the vertical pass's row y: o[x] = sum over the taps of k[i + r] row y + i of the
+ * packed plane src (w x h), mirrored at the top and bottom */
+MC_VEC static void taps_column(const float *restrict src, float *restrict o, const float *restrict k, int r, int y,
+                               int w, int h)
+{
+    for (int x = 0; x < w; x++)
+        o[x] = 0;
+    for (int i = -r; i <= r; i++) {
+        const float *s = src + (size_t)mirror(y + i, h) * w;
+        const float kk = k[i + r];
+        for (int x = 0; x < w; x++)
+            o[x] += kk * s[x];
+    }
+}
+
 mc_status mc_plane_gaussian(mc_plane *p, double sigma, float *scratch)
 {
     if (!p || !p->data || p->w < 1 || p->h < 1)
@@ -88,13 +169,7 @@ mc_status mc_plane_gaussian(mc_plane *p, double sigma, float *scratch)
         /* the inner columns tap by tap (a plain loop over x that vectorises, in the
          * same order of sums), the border columns mirrored */
         int x0 = r < w ? r : w, x1 = w - r > x0 ? w - r : x0;
-        for (int x = x0; x < x1; x++)
-            o[x] = 0;
-        for (int i = -r; i <= r; i++) {
-            const float kk = k[i + r], *src = row + i;
-            for (int x = x0; x < x1; x++)
-                o[x] += kk * src[x];
-        }
+        taps_row(row, o, k, r, x0, x1);
         for (int x = 0; x < w; x++) {
             if (x == x0)
                 x = x1;
@@ -107,17 +182,8 @@ mc_status mc_plane_gaussian(mc_plane *p, double sigma, float *scratch)
         }
     }
 #pragma omp parallel for schedule(static)
-    for (int y = 0; y < h; y++) {
-        float *o = p->data + (size_t)y * p->stride;
-        for (int x = 0; x < w; x++)
-            o[x] = 0;
-        for (int i = -r; i <= r; i++) {
-            const float *src = scratch + (size_t)mirror(y + i, h) * w;
-            float kk = k[i + r];
-            for (int x = 0; x < w; x++)
-                o[x] += kk * src[x];
-        }
-    }
+    for (int y = 0; y < h; y++)
+        taps_column(scratch, p->data + (size_t)y * p->stride, k, r, y, w, h);
     return MC_OK;
 }
 

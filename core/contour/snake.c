@@ -138,24 +138,62 @@ static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
     return invert4(K, P->Kinv);
 }
 
-static void penta_solve(const penta *P, double *x)
+/* The cyclic system solved for two right-hand sides at once (the snake's x and y): the
+ * band's LU, then the wrap-around's correction (Woodbury, with Z and Kinv), the same
+ * operations on each side, in one loop, so that the two chains of dependent multiplies
+ * and divisions overlap */
+static void band_solve2(const penta *P, double *x, double *y)
 {
     size_t n = P->n;
-    band_solve(P, x);
+    const double *B = P->band;
+    for (size_t i = 1; i < n; i++) {
+        x[i] -= B[5 * i + 1] * x[i - 1];
+        y[i] -= B[5 * i + 1] * y[i - 1];
+        if (i >= 2) {
+            x[i] -= B[5 * i + 0] * x[i - 2];
+            y[i] -= B[5 * i + 0] * y[i - 2];
+        }
+    }
+    for (size_t k = n; k-- > 0;) {
+        double s = x[k], t = y[k];
+        if (k + 1 < n) {
+            s -= B[5 * k + 3] * x[k + 1];
+            t -= B[5 * k + 3] * y[k + 1];
+        }
+        if (k + 2 < n) {
+            s -= B[5 * k + 4] * x[k + 2];
+            t -= B[5 * k + 4] * y[k + 2];
+        }
+        x[k] = s / B[5 * k + 2];
+        y[k] = t / B[5 * k + 2];
+    }
+}
+
+static void penta_solve2(const penta *P, double *x, double *y)
+{
+    size_t n = P->n;
+    band_solve2(P, x, y);
     const size_t idx[4] = {0, 1, n - 2, n - 1};
-    double w[4], q[4];
+    double wx[4], wy[4], qx[4], qy[4];
     for (int i = 0; i < 4; i++) {
-        w[i] = 0;
-        for (int k = 0; k < 4; k++)
-            w[i] += P->C[i][k] * x[idx[k]];
+        wx[i] = wy[i] = 0;
+        for (int k = 0; k < 4; k++) {
+            wx[i] += P->C[i][k] * x[idx[k]];
+            wy[i] += P->C[i][k] * y[idx[k]];
+        }
     }
     for (int i = 0; i < 4; i++) {
-        q[i] = 0;
-        for (int k = 0; k < 4; k++)
-            q[i] += P->Kinv[i][k] * w[k];
+        qx[i] = qy[i] = 0;
+        for (int k = 0; k < 4; k++) {
+            qx[i] += P->Kinv[i][k] * wx[k];
+            qy[i] += P->Kinv[i][k] * wy[k];
+        }
     }
-    for (size_t i = 0; i < n; i++)
-        x[i] -= P->Z[4 * i] * q[0] + P->Z[4 * i + 1] * q[1] + P->Z[4 * i + 2] * q[2] + P->Z[4 * i + 3] * q[3];
+    for (size_t i = 0; i < n; i++) {
+        const double *z = P->Z + 4 * i;
+        x[i] -= z[0] * qx[0] + z[1] * qx[1] + z[2] * qx[2] + z[3] * qx[3];
+        y[i] -= z[0] * qy[0] + z[1] * qy[1] + z[2] * qy[2] + z[3] * qy[3];
+    }
 }
 
 static void penta_free(penta *P)
@@ -373,8 +411,7 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
                 X[i] += tau * fx;
                 Y[i] += tau * fy;
             }
-            penta_solve(&P, X);
-            penta_solve(&P, Y);
+            penta_solve2(&P, X, Y);
             for (size_t i = 0; i < n; i++) { /* stay inside the field */
                 if (X[i] < 0) X[i] = 0;
                 if (Y[i] < 0) Y[i] = 0;
