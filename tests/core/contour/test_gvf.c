@@ -152,10 +152,69 @@ static void edge_map_blur_resize(void **state)
     free(r.data); free(g.data); free(b.data); free(f.data); free(flat.data); free(ramp.data); free(small.data);
 }
 
+/* the general bilinear resize, as documented: output pixel centres mapped to the
+ * source's, (x + 0.5) s - 0.5, clamped, a pair of columns and rows and their weights */
+static float resize_expected(const mc_plane *s, int dw, int dh, int x, int y)
+{
+    double sx = (double)s->w / dw, sy = (double)s->h / dh;
+    double fx = (x + 0.5) * sx - 0.5, fy = (y + 0.5) * sy - 0.5;
+    if (fx < 0)
+        fx = 0;
+    if (fy < 0)
+        fy = 0;
+    int x0 = (int)fx, y0 = (int)fy;
+    if (x0 > s->w - 1)
+        x0 = s->w - 1;
+    if (y0 > s->h - 1)
+        y0 = s->h - 1;
+    int x1 = x0 + 1 < s->w ? x0 + 1 : s->w - 1, y1 = y0 + 1 < s->h ? y0 + 1 : s->h - 1;
+    float tx = (float)(fx - x0), ty = (float)(fy - y0);
+    const float *r0 = s->data + (size_t)y0 * s->stride, *r1 = s->data + (size_t)y1 * s->stride;
+    float a = r0[x0] + tx * (r0[x1] - r0[x0]), b = r1[x0] + tx * (r1[x1] - r1[x0]);
+    return a + ty * (b - a);
+}
+
+/* The resize's fast paths (to a half and a third of the width: 1280 and 1920 to 640
+ * columns) give the general bilinear resize's values to the bit, on noise, with a
+ * stride and with sizes that do not divide; and Otsu's threshold splits two modes and
+ * takes a NaN without reading out of its histogram. */
+static void resize_paths_and_otsu(void **state)
+{
+    (void)state;
+    const int W = 96, H = 61, pad = 5;
+    mc_plane s = {W, H, (size_t)(W + pad), malloc(sizeof(float) * (size_t)(W + pad) * H)};
+    unsigned seed = 12345;
+    for (size_t i = 0; i < (size_t)(W + pad) * H; i++) {
+        seed = seed * 1103515245u + 12345u;
+        s.data[i] = (float)((seed >> 8) & 0xffff) / 65535.0f;
+    }
+    const int sizes[][2] = {{48, 30}, {32, 20}, {48, 61}, {32, 61}, {40, 25}, {96, 61}};
+    for (size_t t = 0; t < sizeof sizes / sizeof sizes[0]; t++) {
+        int dw = sizes[t][0], dh = sizes[t][1];
+        mc_plane d = plane(dw, dh);
+        assert_int_equal(mc_plane_resize(&s, &d), MC_OK);
+        for (int y = 0; y < dh; y++)
+            for (int x = 0; x < dw; x++) {
+                float e = resize_expected(&s, dw, dh, x, y), g = d.data[(size_t)y * dw + x];
+                assert_memory_equal(&e, &g, sizeof e);
+            }
+        free(d.data);
+    }
+    free(s.data);
+    /* two modes, 0.2 and 0.8, and a NaN: the threshold lies between them */
+    mc_plane o = plane(64, 32);
+    for (int i = 0; i < 64 * 32; i++)
+        o.data[i] = i % 64 < 40 ? 0.2f : 0.8f;
+    o.data[7] = NAN;
+    float t = mc_otsu_threshold(&o);
+    assert_true(t > 0.2f && t < 0.8f);
+    free(o.data);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(reference_by_hand),
                                        cmocka_unit_test(fast_agrees_with_converged_reference),
-                                       cmocka_unit_test(edge_map_blur_resize)};
+                                       cmocka_unit_test(edge_map_blur_resize), cmocka_unit_test(resize_paths_and_otsu)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
