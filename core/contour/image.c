@@ -211,6 +211,31 @@ mc_status mc_plane_normalize(mc_plane *f)
     return MC_OK;
 }
 
+/* three channels' tensor over a row's inner columns (c: the row, n and s: the rows
+ * above and below), straight-line code that vectorises (an AVX2 clone where the
+ * processor has it, the same operations) */
+MC_VEC static void tensor_row3(const float *restrict c0, const float *restrict c1, const float *restrict c2,
+                               const float *restrict n0, const float *restrict n1, const float *restrict n2,
+                               const float *restrict s0, const float *restrict s1, const float *restrict s2,
+                               float *restrict o0, float *restrict o1, float *restrict o2, int w, int eig)
+{
+    for (int x = 1; x < w - 1; x++) {
+        float gx0 = 0.5f * (c0[x + 1] - c0[x - 1]), gy0 = 0.5f * (s0[x] - n0[x]);
+        float gx1 = 0.5f * (c1[x + 1] - c1[x - 1]), gy1 = 0.5f * (s1[x] - n1[x]);
+        float gx2 = 0.5f * (c2[x + 1] - c2[x - 1]), gy2 = 0.5f * (s2[x] - n2[x]);
+        float gxx = gx0 * gx0 + gx1 * gx1 + gx2 * gx2, gyy = gy0 * gy0 + gy1 * gy1 + gy2 * gy2,
+              gxy = gx0 * gy0 + gx1 * gy1 + gx2 * gy2;
+        if (eig) {
+            float tr = 0.5f * (gxx + gyy), df = 0.5f * (gxx - gyy);
+            o0[x] = tr + sqrtf(df * df + gxy * gxy);
+        } else {
+            o0[x] = gxx;
+            o1[x] = gyy;
+            o2[x] = gxy;
+        }
+    }
+}
+
 /* The colour structure tensor of ch at every pixel (central differences, mirrored
  * border): into out[0..2] (gxx, gyy, gxy), or with eig its larger eigenvalue into
  * out[0]. Sizes checked by the callers. */
@@ -242,13 +267,7 @@ static void structure_tensor(const mc_plane *ch, int nc, mc_plane *out, int eig)
                         *n2 = ch[2].data + (size_t)ym * ch[2].stride;
             const float *s0 = ch[0].data + (size_t)yp * ch[0].stride, *s1 = ch[1].data + (size_t)yp * ch[1].stride,
                         *s2 = ch[2].data + (size_t)yp * ch[2].stride;
-            for (int x = 1; x < w - 1; x++) {
-                float gx0 = 0.5f * (c0[x + 1] - c0[x - 1]), gy0 = 0.5f * (s0[x] - n0[x]);
-                float gx1 = 0.5f * (c1[x + 1] - c1[x - 1]), gy1 = 0.5f * (s1[x] - n1[x]);
-                float gx2 = 0.5f * (c2[x + 1] - c2[x - 1]), gy2 = 0.5f * (s2[x] - n2[x]);
-                PUT(x, gx0 * gx0 + gx1 * gx1 + gx2 * gx2, gy0 * gy0 + gy1 * gy1 + gy2 * gy2,
-                    gx0 * gy0 + gx1 * gy1 + gx2 * gy2);
-            }
+            tensor_row3(c0, c1, c2, n0, n1, n2, s0, s1, s2, o0, o1, o2, w, eig);
             xs = 1;
         }
         for (int x = 0; x < w; x++) {
