@@ -3587,10 +3587,17 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
          * bridges may bulge past their chords only as far as their dips lie inside them
          * (coupe 536 with a contact shadow: its curve went 5 px out round the tail). Where
          * the two polishes agree to half a pixel, the first stands alone. */
-        double *res0 = NULL, *resA = NULL, *polA = NULL; /* the snake's points; alt 0's result, its polish */
+        double *res0 = NULL, *resA = NULL,
+               *polA =
+                   NULL; /* the snake's points (the outer reading's after the first pass); alt 0's result, its polish */
         size_t nr0 = nr, nrA = 0, capA = 0, depA = 0, chrA = 0, retA = 0;
         if (on_backdrop && (res0 = malloc(2 * nr * sizeof *res0)) != NULL)
             memcpy(res0, res, 2 * nr * sizeof *res0);
+        /* passes of shrinking reach: points can walk into a corner the snake rounded; the
+         * first pass of both readings from the same points at once (res0 then holds the
+         * outer reading's) */
+        const double reach0 = 2.0 * (sx > sy ? sx : sy) + 2.0;
+        const int first = res0 && mc_contour_polish_pair(T, res, nr, reach0, res0) == MC_OK;
         for (int alt = 0; alt < (res0 ? 2 : 1); alt++) {
             if (alt) {
                 double *r1 = malloc(2 * (nr0 + 8) * sizeof *r1);
@@ -3601,10 +3608,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 res = r1, nr = nr0, rcap = nr0 + 8;
                 memcpy(res, res0, 2 * nr0 * sizeof *res);
             }
-            /* passes of shrinking reach: points can walk into a corner the snake rounded */
-            double reach = 2.0 * (sx > sy ? sx : sy) + 2.0;
+            double reach = reach0;
             for (int pass = 0; pass < 3; pass++, reach = reach * 0.5 > 1.5 ? reach * 0.5 : 1.5)
-                (alt ? mc_contour_polish_outer : mc_contour_polish_tensor)(T, res, nr, reach);
+                if (pass >= first)
+                    (alt ? mc_contour_polish_outer : mc_contour_polish_tensor)(T, res, nr, reach);
             if (!alt && res0 && (polA = malloc(2 * nr * sizeof *polA)) != NULL)
                 memcpy(polA, res, 2 * nr * sizeof *polA);
             if (alt) {

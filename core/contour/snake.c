@@ -451,93 +451,70 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     return st;
 }
 
-static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t n, double reach, int outer)
+/* The ridge a point's profile (2 ns + 1 samples, the point at ns; best its maximum, at
+ * bk, and mean its mean) moves to: the nearest strong ridge, not the strongest (a
+ * highlight band's edge a few pixels inside must not win over a weaker outline right
+ * here); with up (the outer polish, the point facing up; osg the outward side) the
+ * outermost ridge of 0.3 of the strongest first. Returns its sample offset from ns. */
+static int ridge_pick(const float *prof, int ns, double best, double mean, int bk, int up, int osg)
 {
-    if ((!e && !t) || !xy || n < 5 || !(reach > 0))
-        return MC_ERR_INVALID_ARG;
-    double *off = malloc(n * sizeof *off), *med = malloc(n * sizeof *med);
-    unsigned char *ok = malloc(n);
-    if (!off || !med || !ok) {
-        free(off); free(med); free(ok);
-        return MC_ERR_NOMEM;
-    }
-    const double step = 0.25;
-    int ns = (int)(reach / step);
-    if (ns > 128) /* the profile's room */
-        ns = 128;
-    const int osg = outer && mc__polygon_area(xy, n) > 0 ? 1 : -1; /* which side of each point is out */
-    /* each point's profile on its own (the points in parallel; they only read xy) */
-#pragma omp parallel for schedule(static) if (n > 256)
-    for (size_t i = 0; i < n; i++) {
-        size_t a = (i + n - 1) % n, b = (i + 1) % n;
-        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
-        off[i] = 0;
-        ok[i] = 0;
-        if (tl <= 0)
-            continue;
-        double nx = ty / tl, ny = -tx / tl;
-        double best = -1, mean = 0;
-        int bk = 0;
-        float prof[257];
-        for (int k = -ns; k <= ns; k++) {
-            double px = xy[2 * i] + k * step * nx, py = xy[2 * i + 1] + k * step * ny;
-            float s = e ? sample(e, px, py) : sample_across(t, px, py, (float)(nx * nx), (float)(ny * ny), (float)(2 * nx * ny));
-            prof[k + ns] = s;
-            mean += s;
-            if (s > best) {
-                best = s;
-                bk = k;
+    int found = 0;
+    if (up) /* facing up: the outermost ridge of 0.3 of the strongest */
+        for (int k = ns - 1; k >= 1 && !found; k--) {
+            int q = osg * k + ns;
+            if (q < 1 || q > 2 * ns - 1)
+                continue;
+            if (prof[q] >= prof[q - 1] && prof[q] >= prof[q + 1] && prof[q] >= 0.3 * best) {
+                /* the top of its hill: inwards until the profile falls below half of the
+                 * hill's highest so far (a bump on a peak's outer flank climbs to the peak) */
+                int top = q;
+                for (int r = q - osg; r >= 0 && r <= 2 * ns; r -= osg) {
+                    if (prof[r] > prof[top])
+                        top = r;
+                    else if (prof[r] < 0.5 * prof[top])
+                        break;
+                }
+                if (top < 1 || top > 2 * ns - 1)
+                    continue;
+                bk = top - ns;
+                found = 1;
             }
         }
-        mean /= 2 * ns + 1;
-        if (!(best > 1.5 * mean) || best <= 0)
-            continue;
-        /* the nearest strong ridge, not the strongest: a highlight band's edge a few
-         * pixels inside must not win over a weaker outline right here */
-        int found = 0;
-        if (outer && osg * ny < -0.5) /* facing up: the outermost ridge of 0.3 of the strongest */
-            for (int k = ns - 1; k >= 1 && !found; k--) {
-                int q = osg * k + ns;
-                if (q < 1 || q > 2 * ns - 1)
-                    continue;
-                if (prof[q] >= prof[q - 1] && prof[q] >= prof[q + 1] && prof[q] >= 0.3 * best) {
-                    /* the top of its hill: inwards until the profile falls below half of the
-                     * hill's highest so far (a bump on a peak's outer flank climbs to the peak) */
-                    int top = q;
-                    for (int r = q - osg; r >= 0 && r <= 2 * ns; r -= osg) {
-                        if (prof[r] > prof[top])
-                            top = r;
-                        else if (prof[r] < 0.5 * prof[top])
-                            break;
-                    }
-                    if (top < 1 || top > 2 * ns - 1)
-                        continue;
-                    bk = top - ns;
-                    found = 1;
-                }
+    for (int k = 0; k < ns && !found; k++)
+        for (int sg = -1; sg <= 1 && !found; sg += 2) {
+            int q = sg * k + ns;
+            if (q < 1 || q > 2 * ns - 1)
+                continue;
+            if (prof[q] >= prof[q - 1] && prof[q] >= prof[q + 1] && prof[q] >= 0.5 * best && prof[q] > 1.5 * mean) {
+                bk = q - ns;
+                found = 1;
             }
-        for (int k = 0; k < ns && !found; k++)
-            for (int sg = -1; sg <= 1 && !found; sg += 2) {
-                int q = sg * k + ns;
-                if (q < 1 || q > 2 * ns - 1)
-                    continue;
-                if (prof[q] >= prof[q - 1] && prof[q] >= prof[q + 1] && prof[q] >= 0.5 * best &&
-                    prof[q] > 1.5 * mean) {
-                    bk = q - ns;
-                    found = 1;
-                }
-            }
-        if (bk == -ns || bk == ns)
-            continue;
-        double l = prof[bk + ns - 1], c = prof[bk + ns], r = prof[bk + ns + 1];
-        double den = l - 2 * c + r, t = den < 0 ? 0.5 * (l - r) / den : 0;
-        if (t > 0.5) t = 0.5;
-        if (t < -0.5) t = -0.5;
-        off[i] = (bk + t) * step;
-        ok[i] = 1;
-    }
-    /* a 7-point median of the offsets: a noisy pixel, or two or three points caught
-     * on a highlight band's edge, cannot pull the contour away */
+        }
+    return bk;
+}
+
+/* the parabola through the ridge's three samples: the point's offset (step px per
+ * sample) into *off; 0 where the ridge is the profile's end */
+static int ridge_offset(const float *prof, int ns, int bk, double step, double *off)
+{
+    if (bk == -ns || bk == ns)
+        return 0;
+    double l = prof[bk + ns - 1], c = prof[bk + ns], r = prof[bk + ns + 1];
+    double den = l - 2 * c + r, t = den < 0 ? 0.5 * (l - r) / den : 0;
+    if (t > 0.5)
+        t = 0.5;
+    if (t < -0.5)
+        t = -0.5;
+    *off = (bk + t) * step;
+    return 1;
+}
+
+/* the offsets (off, ok per point) through a 7-point median (a noisy pixel, or two or
+ * three points caught on a highlight band's edge, cannot pull the contour away), each
+ * point of xy moved by it along its normal into out (n points, not xy); med: n doubles */
+static void apply_offsets(const double *xy, size_t n, const double *off, const unsigned char *ok, double *med,
+                          double *out)
+{
 #pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
         double w[9];
@@ -559,19 +536,76 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
             }
         med[i] = w[m / 2];
     }
-    double *nxy = malloc(2 * n * sizeof *nxy);
-    if (!nxy) {
-        free(off); free(med); free(ok);
-        return MC_ERR_NOMEM;
-    }
 #pragma omp parallel for schedule(static) if (n > 256)
     for (size_t i = 0; i < n; i++) {
         size_t a = (i + n - 1) % n, b = (i + 1) % n;
         double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
         double nx = tl > 0 ? ty / tl : 0, ny = tl > 0 ? -tx / tl : 0;
-        nxy[2 * i] = xy[2 * i] + med[i] * nx;
-        nxy[2 * i + 1] = xy[2 * i + 1] + med[i] * ny;
+        out[2 * i] = xy[2 * i] + med[i] * nx;
+        out[2 * i + 1] = xy[2 * i + 1] + med[i] * ny;
     }
+}
+
+/* One polish pass of xy (in place): the inner polish (outer 0), the outer one (1), or,
+ * with outer2 (n points, not xy), both from the same points, each point's profile
+ * sampled once: the inner result into xy, the outer one into outer2. */
+static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t n, double reach, int outer,
+                        double *outer2)
+{
+    if ((!e && !t) || !xy || n < 5 || !(reach > 0))
+        return MC_ERR_INVALID_ARG;
+    const int pair = outer2 != NULL, nr = pair ? 2 : 1;
+    double *off = malloc(2 * n * sizeof *off), *med = malloc(n * sizeof *med), *nxy = malloc(2 * n * sizeof *nxy);
+    unsigned char *ok = malloc(2 * n);
+    if (!off || !med || !ok || !nxy) {
+        free(off);
+        free(med);
+        free(ok);
+        free(nxy);
+        return MC_ERR_NOMEM;
+    }
+    const double step = 0.25;
+    int ns = (int)(reach / step);
+    if (ns > 128) /* the profile's room */
+        ns = 128;
+    const int osg = (outer || pair) && mc__polygon_area(xy, n) > 0 ? 1 : -1; /* which side of each point is out */
+    /* each point's profile on its own (the points in parallel; they only read xy); with
+     * a pair, the outer reading's offsets from n on */
+#pragma omp parallel for schedule(static) if (n > 256)
+    for (size_t i = 0; i < n; i++) {
+        size_t a = (i + n - 1) % n, b = (i + 1) % n;
+        double tx = xy[2 * b] - xy[2 * a], ty = xy[2 * b + 1] - xy[2 * a + 1], tl = hypot(tx, ty);
+        off[i] = off[n + i] = 0;
+        ok[i] = ok[n + i] = 0;
+        if (tl <= 0)
+            continue;
+        double nx = ty / tl, ny = -tx / tl;
+        double best = -1, mean = 0;
+        int bk = 0;
+        float prof[257];
+        for (int k = -ns; k <= ns; k++) {
+            double px = xy[2 * i] + k * step * nx, py = xy[2 * i + 1] + k * step * ny;
+            float s = e ? sample(e, px, py) : sample_across(t, px, py, (float)(nx * nx), (float)(ny * ny), (float)(2 * nx * ny));
+            prof[k + ns] = s;
+            mean += s;
+            if (s > best) {
+                best = s;
+                bk = k;
+            }
+        }
+        mean /= 2 * ns + 1;
+        if (!(best > 1.5 * mean) || best <= 0)
+            continue;
+        const int up = osg * ny < -0.5;
+        for (int r = 0; r < nr; r++) {
+            const int ro = pair ? r : outer; /* this reading's rule */
+            int bi = ridge_pick(prof, ns, best, mean, bk, ro && up, osg);
+            ok[(size_t)r * n + i] = (unsigned char)ridge_offset(prof, ns, bi, step, &off[(size_t)r * n + i]);
+        }
+    }
+    if (pair)
+        apply_offsets(xy, n, off + n, ok + n, med, outer2);
+    apply_offsets(xy, n, off, ok, med, nxy);
     memcpy(xy, nxy, 2 * n * sizeof *nxy);
     free(nxy); free(off); free(med); free(ok);
     return MC_OK;
@@ -579,7 +613,7 @@ static mc_status polish(const mc_plane *e, const mc_plane *t, double *xy, size_t
 
 mc_status mc_contour_polish(const mc_plane *e, double *xy, size_t n, double reach)
 {
-    return e ? polish(e, NULL, xy, n, reach, 0) : MC_ERR_INVALID_ARG;
+    return e ? polish(e, NULL, xy, n, reach, 0, NULL) : MC_ERR_INVALID_ARG;
 }
 
 static int tensor_ok(const mc_plane t[3])
@@ -590,10 +624,15 @@ static int tensor_ok(const mc_plane t[3])
 
 mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, double reach)
 {
-    return tensor_ok(t) ? polish(NULL, t, xy, n, reach, 0) : MC_ERR_INVALID_ARG;
+    return tensor_ok(t) ? polish(NULL, t, xy, n, reach, 0, NULL) : MC_ERR_INVALID_ARG;
 }
 
 mc_status mc_contour_polish_outer(const mc_plane t[3], double *xy, size_t n, double reach)
 {
-    return tensor_ok(t) ? polish(NULL, t, xy, n, reach, 1) : MC_ERR_INVALID_ARG;
+    return tensor_ok(t) ? polish(NULL, t, xy, n, reach, 1, NULL) : MC_ERR_INVALID_ARG;
+}
+
+mc_status mc_contour_polish_pair(const mc_plane t[3], double *xy, size_t n, double reach, double *outer)
+{
+    return tensor_ok(t) && outer && outer != xy ? polish(NULL, t, xy, n, reach, 0, outer) : MC_ERR_INVALID_ARG;
 }

@@ -161,6 +161,11 @@ mc_status mc_contour_polish_tensor(const mc_plane t[3], double *xy, size_t n, do
  *  edge a few pixels in is stronger and nearer. */
 mc_status mc_contour_polish_outer(const mc_plane t[3], double *xy, size_t n, double reach_px);
 
+/** One pass of both from the same points, each point's profile sampled once: xy gets
+ *  mc_contour_polish_tensor's result, outer (n points of its own, not xy)
+ *  mc_contour_polish_outer's, the same values as the two calls give. */
+mc_status mc_contour_polish_pair(const mc_plane t[3], double *xy, size_t n, double reach_px, double *outer);
+
 /* ---- the whole step: frame to contour ---- */
 
 /** Options of mc_contour_find; zero fields take the defaults in brackets. */

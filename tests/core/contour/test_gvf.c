@@ -1,7 +1,8 @@
 /* Preprocessing and gradient vector flow: the reference iteration against sweeps
  * computed by hand, the multigrid solver against the converged reference (1e-4 in max
  * norm, the issue's floor; they agree to about 1e-6 in float), edge maps, blur and
- * resize on images with known answers. */
+ * resize on images with known answers, the resize's fast paths against the general one,
+ * and the paired polish pass against the two polishes apart. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -211,10 +212,60 @@ static void resize_paths_and_otsu(void **state)
     free(o.data);
 }
 
+/* The paired polish pass gives what the inner and the outer polish give apart, to the
+ * bit, on a disc with a bright band inside its upper rim, from points between the
+ * band's edge and the rim (where the two readings part) */
+static void polish_pair_matches(void **state)
+{
+    (void)state;
+    const int w = 120, h = 100;
+    mc_plane ch[3], t[3];
+    for (int c = 0; c < 3; c++) {
+        ch[c] = plane(w, h);
+        t[c] = plane(w, h);
+    }
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double r = hypot(x - 60.0, y - 50.0);
+            float v = r > 30 ? 0.8f : (y < 50 && r > 25) ? 0.55f : 0.2f;
+            for (int c = 0; c < 3; c++)
+                ch[c].data[y * w + x] = v + 0.02f * c;
+        }
+    float *scratch = malloc(sizeof(float) * (size_t)w * h);
+    for (int c = 0; c < 3; c++)
+        assert_int_equal(mc_plane_gaussian(&ch[c], 1.0, scratch), MC_OK);
+    assert_int_equal(mc_edge_tensor(ch, 3, t), MC_OK);
+    enum { N = 180 };
+    double a[2 * N], b[2 * N], c[2 * N], o[2 * N];
+    for (int i = 0; i < N; i++) {
+        double th = 6.283185307179586 * i / N;
+        a[2 * i] = 60 + 26.5 * cos(th);
+        a[2 * i + 1] = 50 + 26.5 * sin(th);
+    }
+    memcpy(b, a, sizeof a);
+    memcpy(c, a, sizeof a);
+    assert_int_equal(mc_contour_polish_pair(t, a, N, 5.0, o), MC_OK);
+    assert_int_equal(mc_contour_polish_tensor(t, b, N, 5.0), MC_OK);
+    assert_int_equal(mc_contour_polish_outer(t, c, N, 5.0), MC_OK);
+    assert_memory_equal(a, b, sizeof a);
+    assert_memory_equal(o, c, sizeof o);
+    double apart = 0;
+    for (int i = 0; i < N; i++)
+        apart = fmax(apart, hypot(o[2 * i] - a[2 * i], o[2 * i + 1] - a[2 * i + 1]));
+    assert_true(apart > 1.0); /* the readings did part */
+    assert_int_equal(mc_contour_polish_pair(t, a, N, 5.0, a), MC_ERR_INVALID_ARG);
+    free(scratch);
+    for (int k = 0; k < 3; k++) {
+        free(ch[k].data);
+        free(t[k].data);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(reference_by_hand),
                                        cmocka_unit_test(fast_agrees_with_converged_reference),
-                                       cmocka_unit_test(edge_map_blur_resize), cmocka_unit_test(resize_paths_and_otsu)};
+                                       cmocka_unit_test(edge_map_blur_resize), cmocka_unit_test(resize_paths_and_otsu),
+                                       cmocka_unit_test(polish_pair_matches)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
