@@ -1011,6 +1011,7 @@ static size_t open_floor_gaps(unsigned char *filled, unsigned char *raw, int w, 
  * (sd: the signed distance to the mask's outline, working pixels). */
 static void fade_interior_edges(mc_plane *f, const float *sd, double d0, double d1)
 {
+#pragma omp parallel for schedule(static)
     for (int y = 0; y < f->h; y++)
         for (int x = 0; x < f->w; x++) {
             double dd = sd[(size_t)y * f->w + x];
@@ -3312,15 +3313,19 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         float noise = 0;
         if (cnt)
             noise = 2 * select_kth(scratch, cnt, cnt / 2);
-        for (size_t i = 0; i < n; i++)
-            scratch[i] = D.data[i] / dmax;
+#pragma omp parallel for schedule(static) /* (rows as the other passes split them) */
+        for (int y = 0; y < h; y++)
+            for (size_t i = (size_t)y * w; i < (size_t)(y + 1) * w; i++)
+                scratch[i] = D.data[i] / dmax;
         mc_plane Dn = {w, h, (size_t)w, scratch};
         float t = mc_otsu_threshold(&Dn) * dmax;
         float thr = 0.5f * t; /* a light roof over a dark sill must not be split off */
         if (thr < 3 * noise + 0.02f)
             thr = 3 * noise + 0.02f;
-        for (size_t i = 0; i < n; i++)
-            mask[i] = D.data[i] > thr;
+#pragma omp parallel for schedule(static)
+        for (int y = 0; y < h; y++)
+            for (size_t i = (size_t)y * w; i < (size_t)(y + 1) * w; i++)
+                mask[i] = D.data[i] > thr;
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
         smoothed = 1;

@@ -501,8 +501,14 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
     for (int l = 1; l < nl; l++)
         restrict_to(Ls[l - 1].b, Ls[l - 1].w, Ls[l - 1].h, Ls[l].b, Ls[l].w, Ls[l].h);
     for (int l = 0; l < nl; l++) {
-        for (size_t k = 0; k < (size_t)Ls[l].w * Ls[l].h; k++)
-            Ls[l].id[k] = 1.0f / (Ls[l].b[k] + 4 * (float)Ls[l].mu);
+        /* (the fine level's rows on the threads that sweep them: each keeps its half of
+         * the planes in its own cache) */
+        const int lh = Ls[l].h, lw = Ls[l].w;
+        const float d4 = 4 * (float)Ls[l].mu;
+#pragma omp parallel for schedule(static) if ((size_t)lw * lh > MC_GVF_PAR_CELLS)
+        for (int y = 0; y < lh; y++)
+            for (size_t k = (size_t)y * lw; k < (size_t)(y + 1) * lw; k++)
+                Ls[l].id[k] = 1.0f / (Ls[l].b[k] + d4);
         if (l + 1 < nl)
             prolong_tables(&Ls[l], Ls[l + 1].w);
     }
@@ -513,6 +519,7 @@ mc_status mc_gvf_fast(mc_plane *f, double mu, double tol, int max_cycles, mc_pla
         res = residual(L0, 1);
         c++;
     }
+#pragma omp parallel for schedule(static) if ((size_t)w * h > MC_GVF_PAR_CELLS)
     for (int y = 0; y < h; y++) {
         memcpy(u->data + (size_t)y * u->stride, L0->u + (size_t)y * w, sizeof(float) * (size_t)w);
         memcpy(v->data + (size_t)y * v->stride, L0->v + (size_t)y * w, sizeof(float) * (size_t)w);

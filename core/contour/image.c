@@ -192,6 +192,8 @@ mc_status mc_plane_normalize(mc_plane *f)
     if (!f || !f->data || f->w < 1 || f->h < 1)
         return MC_ERR_INVALID_ARG;
     float lo = INFINITY, hi = -INFINITY;
+    /* (rows on every thread, as the GVF's sweeps split them) */
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
     for (int y = 0; y < f->h; y++)
         for (int x = 0; x < f->w; x++) {
             float v = PX(f, x, y);
@@ -205,6 +207,7 @@ mc_status mc_plane_normalize(mc_plane *f)
         return MC_ADJUSTED;
     }
     float s = 1.0f / (hi - lo);
+#pragma omp parallel for schedule(static)
     for (int y = 0; y < f->h; y++)
         for (int x = 0; x < f->w; x++)
             PX(f, x, y) = (PX(f, x, y) - lo) * s;

@@ -9,20 +9,29 @@
 
 float mc_otsu_threshold(const mc_plane *p)
 {
-    /* counted in four integer histograms, pixel x into x % 4's: a backdrop puts most
-     * pixels in a few bins, and one histogram would wait on its last increment */
-    size_t part[4][256] = {{0}};
-    for (int y = 0; y < p->h; y++) {
-        const float *row = p->data + (size_t)y * p->stride;
-        for (int x = 0; x < p->w; x++) {
-            float v = row[x];
-            int b = !(v > 0) ? 0 : v >= 1 ? 255 : (int)(v * 255.0f + 0.5f); /* (NaN: 0) */
-            part[x & 3][b]++;
+    /* counted in integer histograms, four per thread (pixel x into x % 4's: a backdrop
+     * puts most pixels in a few bins, and one histogram would wait on its last
+     * increment), then summed: the same counts */
+    size_t total[256] = {0};
+#pragma omp parallel
+    {
+        size_t part[4][256] = {{0}};
+#pragma omp for schedule(static) nowait
+        for (int y = 0; y < p->h; y++) {
+            const float *row = p->data + (size_t)y * p->stride;
+            for (int x = 0; x < p->w; x++) {
+                float v = row[x];
+                int b = !(v > 0) ? 0 : v >= 1 ? 255 : (int)(v * 255.0f + 0.5f); /* (NaN: 0) */
+                part[x & 3][b]++;
+            }
         }
+#pragma omp critical(mc_otsu_hist)
+        for (int i = 0; i < 256; i++)
+            total[i] += part[0][i] + part[1][i] + part[2][i] + part[3][i];
     }
     double hist[256];
     for (int i = 0; i < 256; i++)
-        hist[i] = (double)(part[0][i] + part[1][i] + part[2][i] + part[3][i]);
+        hist[i] = (double)total[i];
     size_t n = p->w > 0 && p->h > 0 ? (size_t)p->w * (size_t)p->h : 0;
     double sum = 0;
     for (int i = 0; i < 256; i++)
