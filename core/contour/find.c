@@ -1900,35 +1900,66 @@ static size_t retreat_to_chroma(double *xy, size_t n, const mc_plane *ch, int nc
  * (n points; the run never wraps past the last point), from each point on its upper half
  * the longest run of 2 to run_max points that judge takes (given the first point after
  * the run, j, and m, the count kept so far: xy[m - 1] is the point before the run, and
- * the points before it are those kept) gives way to the chord from the point before it to
- * the point after, points about spacing apart. Returns the new count. */
+ * the points before it are those kept, judge reading back to xy[m - 1 - back]) gives way
+ * to the chord from the point before it to the point after, points about spacing apart.
+ * Each point's run is judged first on the contour as it is, all points in parallel (m =
+ * i + 1); the walk takes that verdict wherever what judge reads is still the contour as
+ * it was (before the first chord, and once back + 1 points have been kept since the last),
+ * and judges again elsewhere: the same walk as judging every point in turn. Returns the
+ * new count. */
 typedef int (*run_judge)(const double *xy, size_t i, size_t j, size_t m, void *ctx);
 
-static size_t replace_runs(double *xy, size_t n, size_t run_max, double spacing, run_judge judge, void *ctx)
+static size_t replace_runs(double *xy, size_t n, size_t run_max, size_t back, double spacing, run_judge judge,
+                           void *ctx)
 {
     const double ymid = y_middle(xy, n);
-    size_t m = 0;
+    unsigned char *pre = run_max < 256 ? malloc(n ? n : 1) : NULL; /* each point's run on the contour as it is */
+    if (pre) {
+#pragma omp parallel for schedule(dynamic, 32)
+        for (size_t i = 0; i < n; i++) {
+            pre[i] = 0;
+            for (size_t L = run_max; L >= 2 && xy[2 * i + 1] < ymid; L--) {
+                size_t j = i + L + 1;
+                if (j < n && judge(xy, i, j, i + 1, ctx)) {
+                    pre[i] = (unsigned char)L;
+                    break;
+                }
+            }
+        }
+    }
+    size_t m = 0, kept = 0; /* kept: points kept since the last chord */
+    int chords = 0;
     for (size_t i = 0; i < n; i++) {
         xy[2 * m] = xy[2 * i];
         xy[2 * m + 1] = xy[2 * i + 1];
         m++;
-        for (size_t L = run_max; L >= 2 && xy[2 * i + 1] < ymid; L--) {
-            size_t j = i + L + 1;
-            if (j >= n || !judge(xy, i, j, m, ctx))
-                continue;
-            const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1]; /* i's copy: the chord may write over i */
-            const double c = hypot(xy[2 * j] - x0, xy[2 * j + 1] - y0), ux = (xy[2 * j] - x0) / c,
-                         uy = (xy[2 * j + 1] - y0) / c;
-            int segs = (int)(c / spacing);
-            for (int q = 1; q < segs && m < j; q++) {
-                xy[2 * m] = x0 + ux * c * q / segs;
-                xy[2 * m + 1] = y0 + uy * c * q / segs;
-                m++;
+        kept++;
+        size_t run = 0;
+        if (pre && (!chords || kept > back))
+            run = pre[i];
+        else
+            for (size_t L = run_max; L >= 2 && xy[2 * i + 1] < ymid && !run; L--) {
+                size_t j = i + L + 1;
+                if (j < n && judge(xy, i, j, m, ctx))
+                    run = L;
             }
-            i = j - 1; /* on from j */
-            break;
+        if (!run)
+            continue;
+        const size_t j = i + run + 1;
+        const double x0 = xy[2 * (m - 1)], y0 = xy[2 * (m - 1) + 1]; /* i's copy: the chord may write over i */
+        const double c = hypot(xy[2 * j] - x0, xy[2 * j + 1] - y0), ux = (xy[2 * j] - x0) / c,
+                     uy = (xy[2 * j + 1] - y0) / c;
+        int segs = (int)(c / spacing);
+        for (int q = 1; q < segs && m < j; q++) {
+            xy[2 * m] = x0 + ux * c * q / segs;
+            xy[2 * m + 1] = y0 + uy * c * q / segs;
+            m++;
         }
+        chords = 1;
+        kept = 0;
+        i = j - 1; /* on from j */
     }
+    free(pre);
     return m;
 }
 
@@ -2006,7 +2037,7 @@ static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int 
     if (n < 32 || nc < 3)
         return n;
     notch_ctx ctx = {ch, nc, ox, oy, orientation(xy, n)};
-    return replace_runs(xy, n, 8, spacing, tinted_notch, &ctx);
+    return replace_runs(xy, n, 8, 0, spacing, tinted_notch, &ctx);
 }
 
 /* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
@@ -2178,7 +2209,8 @@ static size_t drop_spikes(double *xy, size_t n, const mc_plane *ch, int nc, doub
     if (n < 32)
         return n;
     spike_ctx ctx = {ch, nc, ox, oy, orientation(xy, n), h_lo, h_hi, moved, n, run_max};
-    return replace_runs(xy, n, moved ? run_max + JOG_EXTRA : run_max, spacing, spike_run, &ctx);
+    return replace_runs(xy, n, moved ? run_max + JOG_EXTRA : run_max, 2 * 5 /* spike_run's 2 FLANK */, spacing,
+                        spike_run, &ctx);
 }
 
 /* Cuts small loops out of a closed polyline: where segment i crosses segment j a few
