@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "mc/contour.h"
 #include "../common/polygon.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -2501,25 +2502,40 @@ typedef struct {
     double steep;   /* the largest change of the signed depth over two points */
     long q;         /* the deepest point (-1: none inside) */
     int s;          /* the curve's sample nearest it */
+    int cut;        /* stopped where a point lay farther outside than out_stop (the rest unset) */
 } dip_depth;
 
 /* How the dip's points i+1..j-1 of P lie against the curve sampled in hx, hy (tangents
- * tx, ty; CURVE_M + 1 samples); sg, the outline's orientation, tells inside from out. */
-static dip_depth dip_against_curve(const double *P, long i, long j, const double *hx, const double *hy,
-                                   const double *tx, const double *ty, double sg)
+ * tx, ty; CURVE_M + 1 samples); sg, the outline's orientation, tells inside from out.
+ * At the first point farther outside than out_stop it stops, cut set: the callers take
+ * no bridge whose dip lies that far out. */
+MC_VEC static dip_depth dip_against_curve(const double *P, long i, long j, const double *hx, const double *hy,
+                                          const double *tx, const double *ty, double sg, double out_stop)
 {
-    dip_depth r = {0, 0, 0, -1, 0};
+    dip_depth r = {0, 0, 0, -1, 0, 0};
     double d1 = 0, d2 = 0;
     for (long q = i + 1; q < j; q++) {
-        double qx = P[2 * q], qy = P[2 * q + 1], dmin = 1e30;
-        int sb = 0;
-        for (int s = 0; s <= CURVE_M; s++) { /* squared distances: the nearest sample */
-            double dx = qx - hx[s], dy = qy - hy[s], d = dx * dx + dy * dy;
-            if (d < dmin) {
-                dmin = d;
-                sb = s;
-            }
+        /* squared distances to the samples (a plain loop), their least in four running
+         * minima, and the nearest sample the first at it */
+        const double qx = P[2 * q], qy = P[2 * q + 1];
+        double sd[CURVE_M + 1], m[4] = {1e30, 1e30, 1e30, 1e30};
+        for (int s = 0; s <= CURVE_M; s++) {
+            double dx = qx - hx[s], dy = qy - hy[s];
+            sd[s] = dx * dx + dy * dy;
         }
+        int s = 0;
+        for (; s + 4 <= CURVE_M + 1; s += 4)
+            for (int k = 0; k < 4; k++)
+                m[k] = sd[s + k] < m[k] ? sd[s + k] : m[k];
+        for (; s <= CURVE_M; s++)
+            m[0] = sd[s] < m[0] ? sd[s] : m[0];
+        double dmin = m[0];
+        for (int k = 1; k < 4; k++)
+            dmin = m[k] < dmin ? m[k] : dmin;
+        int sb = 0;
+        if (dmin < 1e30)
+            while (sd[sb] != dmin)
+                sb++;
         dmin = sqrt(dmin);
         double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
         if (side > 0) {
@@ -2527,12 +2543,17 @@ static dip_depth dip_against_curve(const double *P, long i, long j, const double
                 r.q = q;
                 r.s = sb;
             }
-            r.depth = fmax(r.depth, dmin);
-        } else
-            r.outside = fmax(r.outside, dmin);
+            r.depth = dmin > r.depth ? dmin : r.depth; /* (plain compares: fmax is a call) */
+        } else {
+            r.outside = dmin > r.outside ? dmin : r.outside;
+            if (r.outside > out_stop) {
+                r.cut = 1;
+                return r;
+            }
+        }
         double ds = side > 0 ? dmin : -dmin; /* the depth's change over 2 points */
-        if (q >= i + 3)
-            r.steep = fmax(r.steep, fabs(ds - d2));
+        if (q >= i + 3 && fabs(ds - d2) > r.steep)
+            r.steep = fabs(ds - d2);
         d2 = d1;
         d1 = ds;
     }
@@ -2605,8 +2626,8 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
                 continue;
             double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
             bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
-            const dip_depth d = dip_against_curve(P, i, j, hx, hy, tx, ty, sg);
-            if (d.depth < DEPTH || d.outside > OUT || d.steep < STEEP || d.q < 0)
+            const dip_depth d = dip_against_curve(P, i, j, hx, hy, tx, ty, sg, OUT);
+            if (d.cut || d.depth < DEPTH || d.outside > OUT || d.steep < STEEP || d.q < 0)
                 continue;
             const double in = inside_chord(P, i, j, sg);
             if (in < IN || (found && in <= *bin))
@@ -2886,7 +2907,10 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         continue;
                     double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
                     bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
-                    dip_depth dd = dip_against_curve(P, i, j, hx, hy, tx, ty, sg);
+                    /* (out_max below is 0.5 up to SG points: a dip farther out goes) */
+                    dip_depth dd = dip_against_curve(P, i, j, hx, hy, tx, ty, sg, j - i > SG ? INFINITY : 0.5);
+                    if (dd.cut)
+                        continue;
                     const double depth = dd.depth, outside = dd.outside, steep = dd.steep;
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
