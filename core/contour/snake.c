@@ -235,6 +235,25 @@ static float sample(const mc_plane *p, double x, double y)
     return wt[0] * d[i[0]] + wt[1] * d[i[1]] + wt[2] * d[i[2]] + wt[3] * d[i[3]];
 }
 
+/* planes of the same size and stride share bilinear weights and indices */
+static int same_grid(const mc_plane *a, const mc_plane *b)
+{
+    return a->w == b->w && a->h == b->h && a->stride == b->stride;
+}
+
+/* the planes p[0..k) at (x, y), bilinear, one set of weights (the planes on one grid):
+ * the same values as sample on each */
+static void sample_k(const mc_plane *const *p, int k, double x, double y, float *out)
+{
+    size_t i[4];
+    float wt[4];
+    bilinear_at(p[0], x, y, i, wt);
+    for (int c = 0; c < k; c++) {
+        const float *d = p[c]->data;
+        out[c] = wt[0] * d[i[0]] + wt[1] * d[i[1]] + wt[2] * d[i[2]] + wt[3] * d[i[3]];
+    }
+}
+
 /* n^T T n at (x, y), bilinear: the three planes of t share one set of weights */
 static float sample_across(const mc_plane *t, double x, double y, float wxx, float wyy, float wxy)
 {
@@ -304,6 +323,8 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     if (p.spacing_px <= 0) p.spacing_px = 2.0;
     if (p.max_iterations <= 0) p.max_iterations = 300;
     const double confine_px = p.confine_px > 0 ? p.confine_px : 2;
+    const mc_plane *const grid[3] = {u, v, p.confine}; /* the field (and the confinement) on one grid */
+    const int shared = same_grid(u, v) && (!p.confine || same_grid(u, p.confine));
     if (p.confine && (p.confine->w != u->w || p.confine->h != u->h))
         return MC_ERR_INVALID_ARG;
     if (p.tol_px <= 0) p.tol_px = 0.02;
@@ -382,14 +403,22 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
              * points in parallel (the balloon reads its neighbours' new ones) */
 #pragma omp parallel for schedule(static) if (p.balloon == 0 && n > 512)
             for (size_t i = 0; i < n; i++) {
-                double fu = sample(u, X[i], Y[i]) * fscale, fv = sample(v, X[i], Y[i]) * fscale;
+                float at[3];
+                if (shared)
+                    sample_k(grid, p.confine ? 3 : 2, X[i], Y[i], at);
+                else {
+                    at[0] = sample(u, X[i], Y[i]);
+                    at[1] = sample(v, X[i], Y[i]);
+                    at[2] = p.confine ? sample(p.confine, X[i], Y[i]) : 0;
+                }
+                double fu = at[0] * fscale, fv = at[1] * fscale;
                 double m = sqrt(fu * fu + fv * fv);
                 if (m > 1) {
                     fu /= m;
                     fv /= m;
                 }
                 if (p.confine) {
-                    double sd = sample(p.confine, X[i], Y[i]);
+                    double sd = at[2];
                     if (fabs(sd) > confine_px) {
                         double gx = sample(p.confine, X[i] + 1, Y[i]) - sample(p.confine, X[i] - 1, Y[i]);
                         double gy = sample(p.confine, X[i], Y[i] + 1) - sample(p.confine, X[i], Y[i] - 1);
