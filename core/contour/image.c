@@ -42,7 +42,8 @@ mc_status mc_plane_resize(const mc_plane *s, mc_plane *d)
      * 3k + 2 at 0 (the third), as the table below would give */
     const int step = s->w == 2 * d->w ? 2 : s->w == 3 * d->w ? 3 : 0;
     if (step) {
-        const float tx = (float)(((0 + 0.5) * sx - 0.5) - (step == 2 ? 0 : 1));
+        const double fx0 = 0.5 * sx - 0.5; /* column 0's source position: its weight is every column's */
+        const float tx = (float)(fx0 - (int)fx0);
 #pragma omp parallel for schedule(static)
         for (int y = 0; y < d->h; y++) {
             double fy = (y + 0.5) * sy - 0.5;
@@ -125,8 +126,6 @@ MC_VEC static void taps_row(const float *restrict src, float *restrict o, const 
             o[x] += kk * s[x];
     }
 }
-
-static int mirror(int i, int n);
 
 /* the vertical pass's row y: o[x] = sum over the taps of k[i + r] row y + i of the
  * packed plane src (w x h), mirrored at the top and bottom */

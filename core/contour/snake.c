@@ -226,23 +226,14 @@ static void bilinear_at(const mc_plane *p, double x, double y, size_t i[4], floa
     wt[3] = tx * ty;
 }
 
-static float sample(const mc_plane *p, double x, double y)
-{
-    size_t i[4];
-    float wt[4];
-    bilinear_at(p, x, y, i, wt);
-    const float *d = p->data;
-    return wt[0] * d[i[0]] + wt[1] * d[i[1]] + wt[2] * d[i[2]] + wt[3] * d[i[3]];
-}
-
 /* planes of the same size and stride share bilinear weights and indices */
 static int same_grid(const mc_plane *a, const mc_plane *b)
 {
     return a->w == b->w && a->h == b->h && a->stride == b->stride;
 }
 
-/* the planes p[0..k) at (x, y), bilinear, one set of weights (the planes on one grid):
- * the same values as sample on each */
+/* the planes p[0..k) at (x, y), bilinear, clamped to the first's edges: one set of
+ * weights for all (the planes on one grid, same_grid) */
 static void sample_k(const mc_plane *const *p, int k, double x, double y, float *out)
 {
     size_t i[4];
@@ -252,6 +243,14 @@ static void sample_k(const mc_plane *const *p, int k, double x, double y, float 
         const float *d = p[c]->data;
         out[c] = wt[0] * d[i[0]] + wt[1] * d[i[1]] + wt[2] * d[i[2]] + wt[3] * d[i[3]];
     }
+}
+
+/* the plane p at (x, y), bilinear, clamped to its edges */
+static float sample(const mc_plane *p, double x, double y)
+{
+    float v;
+    sample_k(&p, 1, x, y, &v);
+    return v;
 }
 
 /* n^T T n at (x, y), bilinear: the three planes of t share one set of weights */
