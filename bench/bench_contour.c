@@ -2,7 +2,8 @@
  * 1920x1080, the GVF time to convergence (fast multigrid; and ns per pixel per sweep of
  * its smoother and of the reference iteration), the snake time and the whole contour
  * time, next to the machine's memory bandwidth (a STREAM-like triad) and what one
- * smoother sweep must move at that bandwidth. Figures, not a test.
+ * smoother sweep must move at that bandwidth; then two harder studio frames (grey, a
+ * highlight band and a contact shadow) and four scene frames. Figures, not a test.
  * usage: bench_contour [--overlays DIR]  (DIR: writes overlay PNGs of 1280x720 frames)
  * Depends on core, the app's image and draw adapters, and tests/common_studio.h. */
 #define _POSIX_C_SOURCE 200809L
@@ -132,6 +133,43 @@ int main(int argc, char **argv)
                sc.p95, sc.max);
         free(buf);
         free(gs);
+        mc_contour_result_free(&keep);
+        studio_free(&f);
+    }
+    /* harder studio frames than the one above (a clay sedan, no band, no shadow: its snake
+     * converges in some 30 steps): grey bodies with a shadow, a highlight band and a
+     * contact shadow, where the snake runs longer and bridge_notches tries its bridges */
+    printf("\nharder studio frames, 1280x720 (grey, shadow, highlight band, contact shadow): best of 5\n");
+    printf("%-22s %8s %9s %9s %9s %9s %11s  %s\n", "frame", "GVF ms", "snake ms", "steps", "prep ms", "total ms",
+           "polish+ ms", "accuracy mean/p95/max px");
+    for (int t = 0; t < 2; t++) {
+        static const char *const names[2] = {"hatchback, seed 1344", "coupe, seed 1183"};
+        studio p = {1280, 720, t ? 3 : 1, 1, t ? 1183u : 1344u, 1, 1, 90, 0.008, 0.7, 0, 0, 1};
+        studio_frame f;
+        if (!studio_render(&p, &f))
+            return 1;
+        mc_plane ch[3];
+        studio_planes(&f, 1280, 720, ch);
+        mc_contour_workspace ws = {NULL, 0};
+        mc_contour_result r, keep;
+        memset(&keep, 0, sizeof keep);
+        double best = 1e30;
+        for (int rep = 0; rep < 5; rep++) {
+            double t0 = now();
+            if (mc_contour_find_ws(ch, 3, NULL, NULL, NULL, &ws, &r))
+                return 1;
+            double el = now() - t0;
+            if (el < best) {
+                best = el;
+                mc_contour_result_free(&keep);
+                keep = r;
+            } else
+                mc_contour_result_free(&r);
+        }
+        mc_contour_workspace_free(&ws);
+        studio_score sc = studio_compare(&f, keep.xy, keep.count);
+        printf("%-22s %8.2f %9.2f %9d %9.2f %9.2f %11.2f  %.3f / %.3f / %.3f\n", names[t], keep.ms_gvf, keep.ms_snake,
+               keep.snake.iterations, keep.ms_prepare, best * 1e3, keep.ms_polish, sc.mean, sc.p95, sc.max);
         mc_contour_result_free(&keep);
         studio_free(&f);
     }
