@@ -23,6 +23,32 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+/* the whole contour of ch, best of 5 calls sharing one workspace as the live loop does:
+ * its seconds, and that call's result in *keep (0 on a failure) */
+static double best_of_5(const mc_plane ch[3], mc_contour_result *keep)
+{
+    mc_contour_workspace ws = {NULL, 0};
+    mc_contour_result r;
+    double best = 1e30;
+    memset(keep, 0, sizeof *keep);
+    for (int rep = 0; rep < 5; rep++) {
+        double t0 = now();
+        if (mc_contour_find_ws(ch, 3, NULL, NULL, NULL, &ws, &r)) {
+            best = 0;
+            break;
+        }
+        double t = now() - t0;
+        if (t < best) {
+            best = t;
+            mc_contour_result_free(keep);
+            *keep = r;
+        } else
+            mc_contour_result_free(&r);
+    }
+    mc_contour_workspace_free(&ws);
+    return best;
+}
+
 static double bandwidth_gbs(void)
 {
     size_t n = 32u << 20; /* 3 x 128 MiB of floats: far past the caches */
@@ -73,25 +99,10 @@ int main(int argc, char **argv)
         mc_plane ch[3];
         for (int k = 0; k < 3; k++)
             ch[k] = (mc_plane){W, H, (size_t)W, f.rgb + (size_t)k * W * H};
-        mc_contour_result r;
-        double best = 1e30;
         mc_contour_result keep;
-        memset(&keep, 0, sizeof keep);
-        mc_contour_workspace ws = {NULL, 0}; /* as the live loop keeps it */
-        for (int rep = 0; rep < 5; rep++) {
-            double t0 = now();
-            if (mc_contour_find_ws(ch, 3, NULL, NULL, NULL, &ws, &r))
-                return 1;
-            double t = now() - t0;
-            if (t < best) {
-                best = t;
-                mc_contour_result_free(&keep);
-                keep = r;
-            } else {
-                mc_contour_result_free(&r);
-            }
-        }
-        mc_contour_workspace_free(&ws);
+        double best = best_of_5(ch, &keep);
+        if (!(best > 0))
+            return 1;
         studio_score sc = studio_compare(&f, keep.xy, keep.count);
         /* smoother cost per sweep: time one V-cycle-free sweep set on the working size */
         int w = W > H ? 640 : 640 * W / H, h = W > H ? 640 * H / W : 640;
@@ -150,23 +161,10 @@ int main(int argc, char **argv)
             return 1;
         mc_plane ch[3];
         studio_planes(&f, 1280, 720, ch);
-        mc_contour_workspace ws = {NULL, 0};
-        mc_contour_result r, keep;
-        memset(&keep, 0, sizeof keep);
-        double best = 1e30;
-        for (int rep = 0; rep < 5; rep++) {
-            double t0 = now();
-            if (mc_contour_find_ws(ch, 3, NULL, NULL, NULL, &ws, &r))
-                return 1;
-            double el = now() - t0;
-            if (el < best) {
-                best = el;
-                mc_contour_result_free(&keep);
-                keep = r;
-            } else
-                mc_contour_result_free(&r);
-        }
-        mc_contour_workspace_free(&ws);
+        mc_contour_result keep;
+        double best = best_of_5(ch, &keep);
+        if (!(best > 0))
+            return 1;
         studio_score sc = studio_compare(&f, keep.xy, keep.count);
         printf("%-22s %8.2f %9.2f %9d %9.2f %9.2f %11.2f  %.3f / %.3f / %.3f\n", names[t], keep.ms_gvf, keep.ms_snake,
                keep.snake.iterations, keep.ms_prepare, best * 1e3, keep.ms_polish, sc.mean, sc.p95, sc.max);
