@@ -2567,8 +2567,10 @@ static double inside_chord(const double *P, long i, long j, double sg)
     const double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1], L = hypot(jx - ix, jy - iy);
     const double ux = (jx - ix) / L, uy = (jy - iy) / L;
     double in = -1e30;
-    for (long q = i + 1; q < j; q++)
-        in = fmax(in, sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix)));
+    for (long q = i + 1; q < j; q++) {
+        const double d = sg * (ux * (P[2 * q + 1] - iy) - uy * (P[2 * q] - ix));
+        in = d > in ? d : in; /* (plain compares: fmax is a call) */
+    }
     return in;
 }
 
@@ -2624,13 +2626,13 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
                          L = hypot(jx - ix, jy - iy);
             if (L <= 0)
                 continue;
+            const double in = inside_chord(P, i, j, sg); /* (before the curve, which costs more) */
+            if (in < IN || (found && in <= *bin))
+                continue;
             double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
             bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
             const dip_depth d = dip_against_curve(P, i, j, hx, hy, tx, ty, sg, OUT);
             if (d.cut || d.depth < DEPTH || d.outside > OUT || d.steep < STEEP || d.q < 0)
-                continue;
-            const double in = inside_chord(P, i, j, sg);
-            if (in < IN || (found && in <= *bin))
                 continue;
             /* inwards from the curve to the deepest point and on */
             const double cx = hx[d.s], cy = hy[d.s];
@@ -2905,6 +2907,13 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                         straight = dent[q] != 2;
                     if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
                         continue;
+                    /* how deep the dip lies inside its chord: past 64 px only a deep dip, a
+                     * deck's dip sags inside its chord (the tries), a far first try's lies
+                     * 4 px in (these before the curve, which costs more) */
+                    const int far = decks && !stage && top && j - i > ST; /* the first try's reach past 40 px */
+                    const double in = inside_chord(P, i, j, sg);
+                    if ((j - i > SG && in < 6.0) || (stage && in < 3.0) || (far && in < 4.0))
+                        continue;
                     double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
                     bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
                     /* (out_max below is 0.5 up to SG points: a dip farther out goes) */
@@ -2915,7 +2924,6 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
                     const double ux = (jx - ix) / L, uy = (jy - iy) / L;
-                    const double in = inside_chord(P, i, j, sg);
                     double bulge = 0; /* how far the curve goes out past the chord */
                     for (int s = 0; s <= M; s++)
                         bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
@@ -2923,14 +2931,9 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     if (depth >= 1.5 && steep < 2.5 &&
                         bulge > fmax(1.5, (strict_long && !stage && j - i > S ? 1.0 : 1.75) * in))
                         continue;
-                    const int far = decks && !stage && top && j - i > ST; /* the first try's reach past 40 px */
-                    if (far && (in < 4.0 || steep < 2.5 || bulge > fmax(1.5, 0.85 * in)))
-                        continue;
-                    if (j - i > SG && in < 6.0) /* past 64 px, only a deep dip */
+                    if (far && (steep < 2.5 || bulge > fmax(1.5, 0.85 * in)))
                         continue;
                     const double out_max = j - i > SG ? fmax(0.5, 0.1 * depth) : 0.5; /* its rough end */
-                    if (stage && in < 3.0) /* a deck's dip sags inside its chord, not only the curve */
-                        continue;
                     /* the shortest bridge, or where the dip runs along a deck (a far first try,
                      * one on the top 4.5 px inside its chord, the long reach entered by a drop,
                      * from the dip or from further back)
