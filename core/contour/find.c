@@ -1732,26 +1732,42 @@ static size_t reach_chroma_band(double *xy, size_t n, const mc_plane *ch, int nc
             continue;
         const double px = xy[2 * i] + ox, py = xy[2 * i + 1] + oy;
         float cr[NK][4], lu[NK], cb[4] = {0, 0, 0, 0}, co[4] = {0, 0, 0, 0}, d[4], lb = 0;
-        for (int k = 0; k < NK; k++)
-            chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
+        /* the backdrop's samples first, then the point's own and the next two, which a
+         * move wants at the backdrop's brightness (below: the crossing lies 1.25 px out
+         * or more), then the object's: most points stop at the tests on them */
         for (int k = KB - K0; k < NK; k++) {
+            chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
             for (int q = 0; q < nc; q++)
                 cb[q] += cr[k][q] / (K1 - KB + 1);
             lb += lu[k] / (K1 - KB + 1);
         }
-        for (int k = 0; k <= KO; k++)
+        int near = 1;
+        for (int k = -K0; k <= 2 - K0 && near; k++) {
+            chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
+            near = fabsf(lu[k] - lb) < LUMA_TOL;
+        }
+        if (!near)
+            continue;
+        for (int k = 0; k <= KO; k++) {
+            chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
             for (int q = 0; q < nc; q++)
                 co[q] += cr[k][q] / (KO + 1);
+        }
         const float dd = chroma_apart(co, cb, nc, d);
         if (dd < CHROMA_FAINT)
             continue;
         float pr[NK], noise = 0;
-        for (int k = 0; k < NK; k++)
+        for (int k = KB - K0; k < NK; k++) {
             pr[k] = chroma_project(cr[k], cb, d, dd, nc);
-        for (int k = KB - K0; k < NK; k++)
             noise += pr[k] * pr[k];
+        }
         if (sqrtf(noise / (K1 - KB + 1)) > 0.2f)
             continue;
+        for (int k = 0; k < KB - K0; k++) {
+            if (k > KO && (k < -K0 || k > 2 - K0))
+                chroma_across(ch, nc, px, py, nx, ny, tx, ty, (k + K0) * step, cr[k], &lu[k]);
+            pr[k] = chroma_project(cr[k], cb, d, dd, nc);
+        }
         int q = -1;
         for (int k = KB - K0 - 1; k >= 1 && q < 0; k--)
             if (pr[k] >= 0.5f && pr[k - 1] >= 0.5f)
