@@ -4,6 +4,7 @@
  * Depends on mc/contour.h and libm. */
 #include "mc/contour.h"
 #include "../common/polygon.h"
+#include "vec.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -16,26 +17,35 @@ typedef struct penta {
     size_t n, cap;
     double *band; /* n x 5, offsets -2..2, LU in place */
     double *Z;    /* n x 4: B^-1 U */
-    double *col;  /* n: a column being solved */
     double C[4][4], Kinv[4][4];
 } penta;
 
-static void band_solve(const penta *P, double *x)
+/* The band's LU solved for four right-hand sides at once, interleaved (Z: n x 4): L
+ * (unit lower, multipliers at offsets -1, -2), then U; the same operations on each
+ * side, so that their chains of dependent divisions overlap */
+MC_VEC static void band_solve4(const penta *P, double *Z)
 {
     size_t n = P->n;
     const double *B = P->band;
-    for (size_t i = 1; i < n; i++) { /* L: unit lower, multipliers at offsets -1, -2 */
-        x[i] -= B[5 * i + 1] * x[i - 1];
+    for (size_t i = 1; i < n; i++) {
+        for (int c = 0; c < 4; c++)
+            Z[4 * i + c] -= B[5 * i + 1] * Z[4 * (i - 1) + c];
         if (i >= 2)
-            x[i] -= B[5 * i + 0] * x[i - 2];
+            for (int c = 0; c < 4; c++)
+                Z[4 * i + c] -= B[5 * i + 0] * Z[4 * (i - 2) + c];
     }
     for (size_t k = n; k-- > 0;) {
-        double s = x[k];
+        double s[4];
+        for (int c = 0; c < 4; c++)
+            s[c] = Z[4 * k + c];
         if (k + 1 < n)
-            s -= B[5 * k + 3] * x[k + 1];
+            for (int c = 0; c < 4; c++)
+                s[c] -= B[5 * k + 3] * Z[4 * (k + 1) + c];
         if (k + 2 < n)
-            s -= B[5 * k + 4] * x[k + 2];
-        x[k] = s / B[5 * k + 2];
+            for (int c = 0; c < 4; c++)
+                s[c] -= B[5 * k + 4] * Z[4 * (k + 2) + c];
+        for (int c = 0; c < 4; c++)
+            Z[4 * k + c] = s[c] / B[5 * k + 2];
     }
 }
 
@@ -80,11 +90,9 @@ static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
     if (n > P->cap) {
         free(P->band);
         free(P->Z);
-        free(P->col);
         P->band = malloc(5 * n * sizeof *P->band);
         P->Z = malloc(4 * n * sizeof *P->Z);
-        P->col = malloc(n * sizeof *P->col);
-        P->cap = P->band && P->Z && P->col ? n : 0;
+        P->cap = P->band && P->Z ? n : 0;
         if (!P->cap)
             return 0;
     }
@@ -119,14 +127,10 @@ static int penta_factor(penta *P, size_t n, double d0, double d1, double d2)
     P->C[3][0] = d1;
     P->C[3][1] = d2;
     const size_t idx[4] = {0, 1, n - 2, n - 1};
-    double *col = P->col;
-    for (int c = 0; c < 4; c++) {
-        memset(col, 0, n * sizeof *col);
-        col[idx[c]] = 1;
-        band_solve(P, col);
-        for (size_t i = 0; i < n; i++)
-            P->Z[4 * i + c] = col[i];
-    }
+    memset(P->Z, 0, 4 * n * sizeof *P->Z);
+    for (int c = 0; c < 4; c++)
+        P->Z[4 * idx[c] + c] = 1;
+    band_solve4(P, P->Z);
     double K[4][4];
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {
@@ -200,7 +204,6 @@ static void penta_free(penta *P)
 {
     free(P->band);
     free(P->Z);
-    free(P->col);
     memset(P, 0, sizeof *P);
 }
 
@@ -305,6 +308,32 @@ mc_status mc_polygon_resample(const double *xy, size_t n, double spacing, double
     return MC_OK;
 }
 
+/* The largest of a[x]^2 + b[x]^2 over w cells (eight running maxima: a plain loop) */
+MC_VEC static float square_max(const float *a, const float *b, int w)
+{
+    float m[8] = {0, 0, 0, 0, 0, 0, 0, 0}, r = 0;
+    int x = 0;
+    for (; x + 8 <= w; x += 8)
+        for (int k = 0; k < 8; k++) {
+            const float q = a[x + k] * a[x + k] + b[x + k] * b[x + k];
+            m[k] = q > m[k] ? q : m[k];
+        }
+    for (; x < w; x++) {
+        const float q = a[x] * a[x] + b[x] * b[x];
+        r = q > r ? q : r;
+    }
+    for (int k = 0; k < 8; k++)
+        r = m[k] > r ? m[k] : r;
+    return r;
+}
+
+/* The histogram bins of the magnitudes of (a, b), w of them, against the largest mmax */
+MC_VEC static void magnitude_bins(const float *a, const float *b, int w, float mmax, int bins, int *bin)
+{
+    for (int x = 0; x < w; x++)
+        bin[x] = (int)(sqrtf(a[x] * a[x] + b[x] * b[x]) / mmax * (bins - 1));
+}
+
 mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_params *prm, double *xy, size_t cap,
                        size_t *count, mc_snake_result *res)
 {
@@ -346,29 +375,43 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
     {
         enum { BINS = 1024 };
         size_t hist[BINS] = {0}, tot = 0;
-        float mmax = 0;
-#pragma omp parallel for schedule(static) reduction(max : mmax)
-        for (int y = 0; y < u->h; y++)
-            for (int x = 0; x < u->w; x++) {
-                float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
-                float m = sqrtf(a * a + b * b);
-                if (m > mmax)
-                    mmax = m;
-            }
-        /* (each thread's histogram of its rows, then their sum: the same counts) */
+        /* the largest magnitude is the root of the largest square (sqrtf is monotone) */
+        float qmax = 0;
+#pragma omp parallel for schedule(static) reduction(max : qmax)
+        for (int y = 0; y < u->h; y++) {
+            const float q = square_max(u->data + (size_t)y * u->stride, v->data + (size_t)y * v->stride, u->w);
+            qmax = q > qmax ? q : qmax;
+        }
+        const float mmax = sqrtf(qmax);
+        /* (each thread's histogram of its rows, then their sum: the same counts; a row's
+         * bins in a plain loop, in chunks, then counted into four histograms in turn, so
+         * that a run of cells in one bin does not wait on each count) */
         if (mmax > 0)
 #pragma omp parallel
         {
-            size_t mine[BINS] = {0};
+            enum { CHUNK = 256 };
+            unsigned four[4][BINS];
+            int bin[CHUNK];
+            memset(four, 0, sizeof four);
 #pragma omp for schedule(static) nowait
             for (int y = 0; y < u->h; y++)
-                for (int x = 0; x < u->w; x++) {
-                    float a = u->data[(size_t)y * u->stride + x], b = v->data[(size_t)y * v->stride + x];
-                    mine[(int)(sqrtf(a * a + b * b) / mmax * (BINS - 1))]++;
+                for (int x0 = 0; x0 < u->w; x0 += CHUNK) {
+                    const int c = u->w - x0 < CHUNK ? u->w - x0 : CHUNK;
+                    magnitude_bins(u->data + (size_t)y * u->stride + x0, v->data + (size_t)y * v->stride + x0, c, mmax,
+                                   BINS, bin);
+                    int x = 0;
+                    for (; x + 4 <= c; x += 4) {
+                        four[0][bin[x]]++;
+                        four[1][bin[x + 1]]++;
+                        four[2][bin[x + 2]]++;
+                        four[3][bin[x + 3]]++;
+                    }
+                    for (; x < c; x++)
+                        four[0][bin[x]]++;
                 }
 #pragma omp critical(mc_snake_hist)
             for (int k = 0; k < BINS; k++)
-                hist[k] += mine[k];
+                hist[k] += (size_t)four[0][k] + four[1][k] + four[2][k] + four[3][k];
         }
         tot = mmax > 0 ? (size_t)u->w * (size_t)u->h : 0; /* every cell went into a bin */
         size_t acc = 0;
@@ -391,7 +434,8 @@ mc_status mc_snake_run(const mc_plane *u, const mc_plane *v, const mc_snake_para
             Y[i] = tmp[2 * i + 1];
         }
         memcpy(prev, tmp, 2 * n * sizeof *tmp);
-        if (!penta_factor(&P, n, d0, d1, d2)) {
+        /* (the system depends on n alone: factored again only when the count changes) */
+        if (P.n != n && !penta_factor(&P, n, d0, d1, d2)) {
             st = MC_ERR_NUMERIC;
             break;
         }
