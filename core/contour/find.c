@@ -1667,10 +1667,15 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
  * half way down the frame must be of the body's chroma (0.5 or more of that difference)
  * at the backdrop's brightness (to 3/255). With bright, also a band up to 6/255 brighter
  * than the backdrop, where the point itself is of the body's chroma too (0.8 or more): a
- * point out over the chroma's bleed past the outline is not. */
+ * point out over the chroma's bleed past the outline is not; or one darker than the
+ * backdrop, where the point is half of the body's chroma or more: half way lies on the
+ * body's own shading, and the point (on the curve) on its rim, not out over the
+ * backdrop (coupe 1344's tail, both cases: the band crosses the tail's side at the
+ * backdrop's brightness and half way lies 10-12/255 darker; 7.69 and 7.88 -> 1.41 and
+ * 1.61 px). */
 static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth, int bright)
 {
-    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255, BRIGHT = 6.0f / 255, ON = 0.8f;
+    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255, BRIGHT = 6.0f / 255, ON = 0.8f, DARK_ON = 0.5f;
     const double BODY = 3.0;
     float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
     for (int s = 4; s <= 6; s++) {
@@ -1687,10 +1692,10 @@ static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx
         return 0;
     if (fabsf(lb - lk) <= LUMA)
         return 1;
-    if (!bright || !(fabsf(lb - lk) <= BRIGHT))
+    if (!bright || !(lb - lk <= BRIGHT))
         return 0;
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0, c, &lu); /* the point itself */
-    return chroma_project(c, back, dv, dl, nc) >= ON;
+    return chroma_project(c, back, dv, dl, nc) >= (lb - lk < -LUMA ? DARK_ON : ON);
 }
 
 /* A grey body's top where a highlight band meets the outline at the backdrop's own

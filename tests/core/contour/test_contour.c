@@ -383,12 +383,16 @@ static void bridge_lobes(void **state)
  * curve lies on the body's darker rim, of the body's chroma (7.01 -> 1.76 px; on 1092
  * the curve lies over the chroma's bleed). And dips whose band runs 40 px and more from
  * the drop to the corner, past a 40 px reach (coupe 1358, both cases, 3.46 and 3.57 ->
- * 2.08 and 1.38 px; sedan 1387's deck into its tail, 7.73 -> 1.51). */
+ * 2.08 and 1.38 px; sedan 1387's deck into its tail, 7.73 -> 1.51). And a band that
+ * crosses the tail's side at the backdrop's brightness, half way from the curve to the
+ * dip 10-12/255 darker than the backdrop, the curve on the body's rim (coupe 1344, both
+ * cases, 7.69 and 7.88 -> 1.41 and 1.61 px). */
 static void band_corners(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 707, 0},  {0, 426, 0},  {0, 633, 0},  {3, 314, 0},  {3, 314, 1}, {0, 505, 1},
-                                   {3, 1092, 0}, {3, 1296, 0}, {3, 1358, 0}, {3, 1358, 1}, {0, 1387, 0}};
+    static const int cases[][3] = {{3, 707, 0},  {0, 426, 0},  {0, 633, 0},  {3, 314, 0},  {3, 314, 1},
+                                   {0, 505, 1},  {3, 1092, 0}, {3, 1296, 0}, {3, 1358, 0}, {3, 1358, 1},
+                                   {0, 1387, 0}, {3, 1344, 0}, {3, 1344, 1}};
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
