@@ -2103,6 +2103,28 @@ typedef struct {
     size_t n, plain_max;
 } spike_ctx;
 
+/* Whether the run i+1..j-1 may pass spike_run's first test on its extent across the
+ * chord (dx, dy) from i to j (within h_lo to h_hi, ratio of the chord or more, no point
+ * more than jog_in px inside), measured without the chord's length as a divisor: the cross
+ * products against (dx, dy) are the extents times the chord's length, to rounding far
+ * under the margins here (1e-6 of the bound, and 1e-9 px), so a run refused here is one
+ * that spike_run refuses; the rest go on to its own test. Most runs stop here, without
+ * hypot, a library call. */
+static int spike_may_pass(const double *xy, size_t i, size_t j, double dx, double dy, double orient, double h_lo,
+                          double h_hi, double ratio, double jog_in)
+{
+    const double c = sqrt(dx * dx + dy * dy), x0 = xy[2 * i], y0 = xy[2 * i + 1];
+    const double lo = 1 - 1e-6, hi = 1 + 1e-6, eps = 1e-9;
+    double gmax = 0, gmin = 0;
+    for (size_t q = i + 1; q < j; q++) {
+        const double g = orient * ((xy[2 * q] - x0) * dy - (xy[2 * q + 1] - y0) * dx);
+        gmax = g > gmax ? g : gmax;
+        gmin = g < gmin ? g : gmin;
+    }
+    return !(gmax < h_lo * c * lo - eps || gmax > h_hi * c * hi + eps || gmax < ratio * c * c * lo - eps ||
+             gmin < -jog_in * c * hi - eps);
+}
+
 static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
     const size_t FLANK = 5;
@@ -2115,7 +2137,10 @@ static int spike_run(const double *xy, size_t i, size_t j, size_t m, void *vctx)
     const double orient = k_->orient;
     const size_t n = k_->n;
     const unsigned char *moved = k_->moved;
-    double ux = xy[2 * j] - xy[2 * i], uy = xy[2 * j + 1] - xy[2 * i + 1], c = hypot(ux, uy);
+    double ux = xy[2 * j] - xy[2 * i], uy = xy[2 * j + 1] - xy[2 * i + 1];
+    if (!spike_may_pass(xy, i, j, ux, uy, orient, k_->h_lo, k_->h_hi, BULGE_RATIO, JOG_IN))
+        return 0;
+    double c = hypot(ux, uy);
     if (c < 0.5)
         return 0;
     ux /= c;
