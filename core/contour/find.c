@@ -3495,7 +3495,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
          * piece is a tenth of the largest or more, close the mask (dilate, erode) first */
         size_t second = 0;
         memcpy(mcopy, mask, n);
-        mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second);
+        if ((st = mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second)) != MC_OK)
+            goto done; /* (a speckled mask's runs and no memory) */
         int strip = 0, ybot = -1;
         if (!out->from_alpha && !p.keep_shadow && mask_close &&
             open_floor_gaps(mcopy, mask, w, h, iscratch, &strip, &ybot) && ybot >= 0) {
@@ -3511,7 +3512,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 if (y >= 0)
                     memcpy(mask + (size_t)y * w, mcopy + (size_t)y * w, (size_t)w);
             memcpy(mcopy, mask, n);
-            mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second);
+            if ((st = mc_mask_largest(mcopy, w, h, iscratch, &area, &out->touches_border, &second)) != MC_OK)
+                goto done;
         }
         if (second * 10 >= area && area > 0) {
             int r = (int)(0.015 * (w > h ? w : h) + 0.5);
@@ -3519,7 +3521,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 r = 2;
             morph_square(mask, w, h, r, 1, mtmp);
             morph_square(mask, w, h, r, 0, mtmp);
-            mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border, NULL);
+            if ((st = mc_mask_largest(mask, w, h, iscratch, &area, &out->touches_border, NULL)) != MC_OK)
+                goto done;
         } else
             memcpy(mask, mcopy, n);
     }

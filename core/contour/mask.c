@@ -3,7 +3,9 @@
 #include "mc/contour.h"
 #include "../common/raster.h"
 
+#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -56,111 +58,167 @@ float mc_otsu_threshold(const mc_plane *p)
     return (t + 0.5f) / 255.0f;
 }
 
-/* labels with id the run of pixels with label `from` in row through x; *l gets its
- * first column; returns its length */
-static int label_run(int *row, int w, int x, int from, int id, int *l)
+/* A row's runs of pixels, [x0, x1] inclusive, in order along it: row y's are rs[y] to
+ * rs[y + 1] - 1; par links each to its piece (union-find, a piece's root its least
+ * index, so its first run in scan order) */
+typedef struct {
+    int *rs, *x0, *x1, *par;
+} runs;
+
+static int run_root(int *par, int r)
 {
-    int a = x, b = x;
-    while (a > 0 && row[a - 1] == from)
-        a--;
-    while (b + 1 < w && row[b + 1] == from)
-        b++;
-    for (int t = a; t <= b; t++)
-        row[t] = id;
-    *l = a;
-    return b - a + 1;
+    while (par[r] != r) {
+        par[r] = par[par[r]];
+        r = par[r];
+    }
+    return r;
 }
 
-/* Span flood: labels with `id` the run of pixels with label `from` through (x, y) and
- * every run reached from it (rows above and below, over the run's columns, widened by
- * one each side when diag: 8-connected, else 4-connected); returns the pixels labelled.
- * The stack holds one int per run (a run's first pixel), at most w h / 2 of them. */
-static size_t span_fill(int *label, int w, int h, int x, int y, int from, int id, int diag, int *stack)
+static void run_join(int *par, int a, int b)
 {
-    size_t sp = 0;
-    int l;
-    size_t count = (size_t)label_run(label + (size_t)y * w, w, x, from, id, &l);
-    stack[sp++] = y * w + l;
-    while (sp) {
-        int c = stack[--sp];
-        int cy = c / w, cx = c - cy * w, ce = cx;
-        const int *crow = label + (size_t)cy * w;
-        while (ce + 1 < w && crow[ce + 1] == id)
-            ce++;
-        int a = diag && cx > 0 ? cx - 1 : cx, b = diag && ce + 1 < w ? ce + 1 : ce;
-        for (int dy = -1; dy <= 1; dy += 2) {
-            int ny = cy + dy;
-            if (ny < 0 || ny >= h)
-                continue;
-            int *nrow = label + (size_t)ny * w;
-            for (int q = a; q <= b; q++) {
-                if (nrow[q] != from)
-                    continue;
-                int len = label_run(nrow, w, q, from, id, &l);
-                count += (size_t)len;
-                stack[sp++] = ny * w + l;
-                q = l + len - 1;
+    a = run_root(par, a);
+    b = run_root(par, b);
+    if (a < b)
+        par[b] = a;
+    else if (b < a)
+        par[a] = b;
+}
+
+/* joins each run to the runs of the row above it that touch it: sharing a column, or
+ * with diag a corner too (8-connected) */
+static void join_rows(const runs *R, int h, int diag)
+{
+    for (int y = 1; y < h; y++) {
+        int i = R->rs[y - 1], j = R->rs[y];
+        const int ie = R->rs[y], je = R->rs[y + 1];
+        while (i < ie && j < je) {
+            if (R->x1[i] + diag < R->x0[j])
+                i++;
+            else if (R->x1[j] + diag < R->x0[i])
+                j++;
+            else {
+                run_join(R->par, i, j);
+                if (R->x1[i] < R->x1[j])
+                    i++;
+                else
+                    j++;
             }
         }
     }
-    return count;
 }
 
+/* The pieces as runs: a row at a time, the runs of the mask's set pixels (8-connected)
+ * and then, for the holes, the runs between the largest piece's (4-connected): a gap
+ * that is joined to a run at the image's border is outside, the rest is filled. The
+ * same result as labelling pixel by pixel: pieces numbered in scan order of their first
+ * pixel (a piece's first run), the first of the largest kept. */
 mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches,
                           size_t *out_second)
 {
     if (!mask || !scratch || w < 1 || h < 1)
         return MC_ERR_INVALID_ARG;
-    size_t N = (size_t)w * h;
-    int *label = scratch, *stack = scratch + N;
-    for (size_t i = 0; i < N; i++)
-        label[i] = mask[i] ? 0 : -1;
-    int id = 0, best = 0;
+    const size_t N = (size_t)w * h;
+    size_t np = 0; /* the set pixels' runs */
+    for (int y = 0; y < h; y++) {
+        const unsigned char *row = mask + (size_t)y * w;
+        for (int x = 0; x < w; x++)
+            np += row[x] && (x == 0 || !row[x - 1]);
+    }
+    /* ints: the pieces' runs (rows, x0, x1, par), then each root's size (two ints a
+     * run), whose room the gaps' runs take after (rows, x0, x1, par, and whether
+     * outside), at most np + h of them; the scratch if that fits, as it does unless the
+     * mask is speckled */
+    const size_t ng = np + (size_t)h, room = 2 * np > 5 * ng ? 2 * np : 5 * ng;
+    const size_t need = ((size_t)h + 1) + 3 * np + ((size_t)h + 1) + room + 2;
+    if (np > (size_t)INT_MAX / 8 || ng > (size_t)INT_MAX / 8)
+        return MC_ERR_RANGE;
+    int *own = NULL, *sp = scratch;
+    if (need > 2 * N) {
+        if (!(own = malloc(need * sizeof *own)))
+            return MC_ERR_NOMEM;
+        sp = own;
+    }
+    runs P = {sp, sp + h + 1, sp + h + 1 + np, sp + h + 1 + 2 * np};
+    int *tail = sp + h + 1 + 3 * np;
+    int n = 0;
+    for (int y = 0; y < h; y++) {
+        const unsigned char *row = mask + (size_t)y * w;
+        P.rs[y] = n;
+        for (int x = 0; x < w; x++)
+            if (row[x]) {
+                P.x0[n] = x;
+                while (x + 1 < w && row[x + 1])
+                    x++;
+                P.x1[n] = x;
+                P.par[n] = n;
+                n++;
+            }
+    }
+    P.rs[h] = n;
+    join_rows(&P, h, 1);
+    /* the pieces' sizes at their roots, then the largest in scan order (a piece's root
+     * is its first run, so the roots come in the order of their first pixels) */
+    long long *size = (long long *)(void *)(((uintptr_t)tail + 7) & ~(uintptr_t)7);
+    for (int r = 0; r < n; r++)
+        size[r] = 0;
+    for (int r = 0; r < n; r++)
+        size[run_root(P.par, r)] += P.x1[r] - P.x0[r] + 1;
+    int best = -1;
     size_t best_size = 0, second_size = 0;
-    /* the pieces, numbered in scan order of their first pixel */
-    for (size_t s = 0; s < N; s++) {
-        if (label[s] != 0)
-            continue;
-        id++;
-        size_t size = span_fill(label, w, h, (int)(s % (size_t)w), (int)(s / (size_t)w), 0, id, 1, stack);
-        if (size > best_size) {
-            second_size = best_size;
-            best_size = size;
-            best = id;
-        } else if (size > second_size)
-            second_size = size;
-    }
-    /* keep the piece, then fill what the outside cannot reach (4-connected): the
-     * outside is labelled 1 from every border pixel off the piece */
-    int touches = 0;
-    for (size_t i = 0; i < N; i++) {
-        mask[i] = best && label[i] == best;
-        label[i] = mask[i] ? -1 : 0;
-    }
-    for (int x = 0; x < w; x++)
-        for (int k = 0; k < 2; k++) {
-            int y = k ? h - 1 : 0;
-            touches |= mask[(size_t)y * w + x];
-            if (label[(size_t)y * w + x] == 0)
-                span_fill(label, w, h, x, y, 0, 1, 0, stack);
+    for (int r = 0; r < n; r++)
+        if (P.par[r] == r) {
+            const size_t sz = (size_t)size[r];
+            if (sz > best_size) {
+                second_size = best_size;
+                best_size = sz;
+                best = r;
+            } else if (sz > second_size)
+                second_size = sz;
         }
-    for (int y = 0; y < h; y++)
-        for (int k = 0; k < 2; k++) {
-            int x = k ? w - 1 : 0;
-            touches |= mask[(size_t)y * w + x];
-            if (label[(size_t)y * w + x] == 0)
-                span_fill(label, w, h, x, y, 0, 1, 0, stack);
+    /* the gaps between the piece's runs, joined 4-connected; outside where joined to one
+     * at the border */
+    int *gs = tail, *gx0 = gs + h + 1, *gx1 = gx0 + ng, *gpar = gx1 + ng, *gout = gpar + ng;
+    runs G = {gs, gx0, gx1, gpar};
+    int touches = 0, m = 0;
+    for (int y = 0; y < h; y++) {
+        G.rs[y] = m;
+        int x = 0; /* the next column not yet in a gap or the piece */
+        for (int r = P.rs[y]; r <= P.rs[y + 1]; r++) {
+            const int on = r < P.rs[y + 1] && best >= 0 && run_root(P.par, r) == best;
+            if (r < P.rs[y + 1] && !on)
+                continue;
+            const int end = on ? P.x0[r] : w; /* the gap runs to the piece's run, or the row's end */
+            if (end > x) {
+                gx0[m] = x;
+                gx1[m] = end - 1;
+                gpar[m] = m;
+                gout[m] = y == 0 || y == h - 1 || x == 0 || end == w;
+                m++;
+            }
+            if (on) {
+                touches |= y == 0 || y == h - 1 || P.x0[r] == 0 || P.x1[r] == w - 1;
+                x = P.x1[r] + 1;
+            }
         }
-    for (size_t i = 0; i < N; i++)
-        label[i] = label[i] == 1;
-    size_t area = 0;
-    for (size_t i = 0; i < N; i++) {
-        mask[i] = !label[i];
-        area += mask[i];
     }
-    if (!best)
-        for (size_t i = 0; i < N; i++)
-            mask[i] = 0, area = 0;
+    G.rs[h] = m;
+    join_rows(&G, h, 0);
+    for (int g = 0; g < m; g++)
+        if (gout[g])
+            gout[run_root(gpar, g)] = 1;
+    /* the piece and its holes: every pixel but the outside's gaps */
+    size_t area = N;
+    memset(mask, best >= 0 ? 1 : 0, N);
+    if (best >= 0)
+        for (int y = 0; y < h; y++)
+            for (int g = G.rs[y]; g < G.rs[y + 1]; g++)
+                if (gout[run_root(gpar, g)]) {
+                    memset(mask + (size_t)y * w + gx0[g], 0, (size_t)(gx1[g] - gx0[g] + 1));
+                    area -= (size_t)(gx1[g] - gx0[g] + 1);
+                }
+    if (best < 0)
+        area = 0;
+    free(own);
     if (out_area)
         *out_area = area;
     if (out_touches)

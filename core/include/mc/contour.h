@@ -89,9 +89,11 @@ float mc_otsu_threshold(const mc_plane *p);
 
 /** Keeps the largest 8-connected piece of a 0/1 mask and fills its holes, in place.
  *  Returns the piece's pixel count (0: empty mask) through out_area. scratch: 2 * w * h
- *  ints. Reports whether the piece touches the image border through out_touches, and
- *  the size of the second largest piece (before any filling) through out_second. Each
- *  out pointer may be NULL. */
+ *  ints (the mask's runs; a speckled mask whose runs do not fit there takes memory of
+ *  its own: MC_ERR_NOMEM if there is none, the mask unchanged). Reports whether the
+ *  piece touches the image border through out_touches, and the size of the second
+ *  largest piece (before any filling) through out_second. Each out pointer may be
+ *  NULL. */
 mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_t *out_area, int *out_touches,
                           size_t *out_second);
 

@@ -2,7 +2,8 @@
  * computed by hand, the multigrid solver against the converged reference (1e-4 in max
  * norm, the issue's floor; they agree to about 1e-6 in float), edge maps, blur and
  * resize on images with known answers, the resize's fast paths against the general one,
- * and the paired polish pass against the two polishes apart. */
+ * the paired polish pass against the two polishes apart, and the largest piece of a mask
+ * against a pixel flood. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -261,11 +262,127 @@ static void polish_pair_matches(void **state)
     }
 }
 
+/* The largest piece by a plain pixel flood (a queue of pixels): 8-connected pieces in
+ * scan order of their first pixel, the first of the largest kept, its holes (what a
+ * 4-connected flood from the border over the rest does not reach) filled */
+static void largest_by_flood(unsigned char *m, int w, int h, size_t *area, int *touches, size_t *second)
+{
+    const size_t N = (size_t)w * h;
+    int *lab = calloc(N, sizeof *lab), *q = malloc(N * sizeof *q);
+    assert_non_null(lab);
+    assert_non_null(q);
+    int id = 0, best = 0;
+    size_t bs = 0, ss = 0;
+    for (size_t s = 0; s < N; s++) {
+        if (!m[s] || lab[s])
+            continue;
+        size_t head = 0, tail = 0, size = 0;
+        lab[s] = ++id;
+        q[tail++] = (int)s;
+        while (head < tail) {
+            int c = q[head++], cx = c % w, cy = c / w;
+            size++;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++) {
+                    int x = cx + dx, y = cy + dy;
+                    if (x < 0 || y < 0 || x >= w || y >= h || !m[(size_t)y * w + x] || lab[(size_t)y * w + x])
+                        continue;
+                    lab[(size_t)y * w + x] = id;
+                    q[tail++] = y * w + x;
+                }
+        }
+        if (size > bs) {
+            ss = bs;
+            bs = size;
+            best = id;
+        } else if (size > ss)
+            ss = size;
+    }
+    unsigned char *out = calloc(N, 1); /* 1: reached from the border */
+    assert_non_null(out);
+    size_t head = 0, tail = 0;
+    *touches = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t i = (size_t)y * w + x;
+            int border = x == 0 || y == 0 || x == w - 1 || y == h - 1;
+            if (border && best && lab[i] == best)
+                *touches = 1;
+            if (border && !(best && lab[i] == best) && !out[i]) {
+                out[i] = 1;
+                q[tail++] = (int)i;
+            }
+        }
+    while (head < tail) {
+        int c = q[head++], cx = c % w, cy = c / w;
+        const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+        for (int k = 0; k < 4; k++) {
+            int x = cx + d[k][0], y = cy + d[k][1];
+            size_t i = (size_t)y * w + x;
+            if (x < 0 || y < 0 || x >= w || y >= h || out[i] || (best && lab[i] == best))
+                continue;
+            out[i] = 1;
+            q[tail++] = (int)i;
+        }
+    }
+    *area = 0;
+    for (size_t i = 0; i < N; i++) {
+        m[i] = best && !out[i];
+        *area += m[i];
+    }
+    *second = ss;
+    free(lab);
+    free(q);
+    free(out);
+}
+
+/* mc_mask_largest against the pixel flood on random masks: blobs with holes and
+ * speckle, every size from a single pixel and a single row or column up, dense and
+ * sparse (a speckled mask has more runs than the scratch holds) */
+static void mask_largest_matches_flood(void **state)
+{
+    (void)state;
+    unsigned s = 12345u;
+    for (int t = 0; t < 400; t++) {
+        s = s * 1103515245u + 12345u;
+        int w = 1 + (int)(s >> 16) % (t < 100 ? 6 : 60), h;
+        s = s * 1103515245u + 12345u;
+        h = 1 + (int)(s >> 16) % (t < 100 ? 6 : 40);
+        s = s * 1103515245u + 12345u;
+        const unsigned dens = 20 + (s >> 16) % 60; /* percent */
+        const size_t N = (size_t)w * h;
+        unsigned char *a = malloc(N), *b = malloc(N);
+        int *scratch = malloc(2 * N * sizeof *scratch);
+        assert_non_null(a);
+        assert_non_null(b);
+        assert_non_null(scratch);
+        const int blob = t % 3 == 0; /* a ring or a disc with speckle, else noise */
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                s = s * 1103515245u + 12345u;
+                double r = hypot(x - w / 2.0, y - h / 2.0), R = 0.4 * (w < h ? w : h);
+                int on = blob ? (r < R && r > 0.4 * R) || (s >> 16) % 100 < 5 : (s >> 16) % 100 < dens;
+                a[(size_t)y * w + x] = b[(size_t)y * w + x] = (unsigned char)(on ? 1 + (s >> 8) % 3 : 0);
+            }
+        size_t area = 7, second = 7, rarea, rsecond;
+        int touches = 7, rtouches;
+        assert_int_equal(mc_mask_largest(a, w, h, scratch, &area, &touches, &second), MC_OK);
+        largest_by_flood(b, w, h, &rarea, &rtouches, &rsecond);
+        assert_memory_equal(a, b, N);
+        assert_int_equal(area, rarea);
+        assert_int_equal(touches, rtouches);
+        assert_int_equal(second, rsecond);
+        free(a);
+        free(b);
+        free(scratch);
+    }
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(reference_by_hand),
-                                       cmocka_unit_test(fast_agrees_with_converged_reference),
-                                       cmocka_unit_test(edge_map_blur_resize), cmocka_unit_test(resize_paths_and_otsu),
-                                       cmocka_unit_test(polish_pair_matches)};
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(reference_by_hand),    cmocka_unit_test(fast_agrees_with_converged_reference),
+        cmocka_unit_test(edge_map_blur_resize), cmocka_unit_test(resize_paths_and_otsu),
+        cmocka_unit_test(polish_pair_matches),  cmocka_unit_test(mask_largest_matches_flood)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
