@@ -124,12 +124,12 @@ mc_status mc_mask_largest(unsigned char *mask, int w, int h, int *scratch, size_
         for (int x = 0; x < w; x++)
             np += row[x] && (x == 0 || !row[x - 1]);
     }
-    /* ints: the pieces' runs (rows, x0, x1, par), then each root's size (two ints a
-     * run), whose room the gaps' runs take after (rows, x0, x1, par, and whether
-     * outside), at most np + h of them; the scratch if that fits, as it does unless the
-     * mask is speckled */
-    const size_t ng = np + (size_t)h, room = 2 * np > 5 * ng ? 2 * np : 5 * ng;
-    const size_t need = ((size_t)h + 1) + 3 * np + ((size_t)h + 1) + room + 2;
+    /* ints: the pieces' runs (rows, x0, x1, par), then the gaps' runs (rows, x0, x1,
+     * par, and whether outside), at most np + h of them, whose room first holds each
+     * root's size (two ints a run, 8-aligned); the scratch if that fits, as it does
+     * unless the mask is speckled */
+    const size_t ng = np + (size_t)h;
+    const size_t need = ((size_t)h + 1) + 3 * np + ((size_t)h + 1) + 5 * ng + 2;
     if (np > (size_t)INT_MAX / 8 || ng > (size_t)INT_MAX / 8)
         return MC_ERR_RANGE;
     int *own = NULL, *sp = scratch;
