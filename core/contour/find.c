@@ -1194,12 +1194,14 @@ static size_t snap_to_chroma(double *xy, size_t n, float *snap, int rw, const mc
         }
     }
     double *off = calloc(2 * (n ? n : 1), sizeof *off);
-    for (size_t i = 0; off && i < n; i++)
-        if (cand[i] >= 3) {
-            const double y = luma_step_near(ch, nc, xy[2 * i], xy[2 * i + 1], ox, oy);
-            if (y == y)
-                off[2 * i + 1] = y - xy[2 * i + 1];
-        }
+    if (off) /* (each moved point's step on its own: the points in parallel) */
+#pragma omp parallel for schedule(dynamic, 32) if (n > 256)
+        for (size_t i = 0; i < n; i++)
+            if (cand[i] >= 3) {
+                const double y = luma_step_near(ch, nc, xy[2 * i], xy[2 * i + 1], ox, oy);
+                if (y == y)
+                    off[2 * i + 1] = y - xy[2 * i + 1];
+            }
     if (off)
         apply_moves(xy, n, off, NULL);
     free(off);
