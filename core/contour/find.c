@@ -3563,11 +3563,16 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         goto done;
     }
     mc_mask_trace(mask, w, h, poly, cap, &np);
-    /* edge map and GVF at working resolution */
-    if (!smoothed)
+    /* edge map and GVF at working resolution; a cut-out's from its alpha (see the polish) */
+    int ne = nc;
+    if (out->from_alpha) {
+        mc_plane_resize(alpha, &wc[0]);
+        mc_plane_gaussian(&wc[0], p.sigma_px, scratch);
+        ne = 1;
+    } else if (!smoothed)
         for (int c = 0; c < nc; c++)
             mc_plane_gaussian(&wc[c], p.sigma_px, scratch);
-    mc_edge_map(wc, nc, &f);
+    mc_edge_map(wc, ne, &f);
     if (pocket) /* the band's lower edge under a filled pocket is not the outline */
         for (size_t i = 0; i < n; i++)
             if (mtmp[i])
@@ -3656,16 +3661,21 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         float *cs = full + RN;
         float *acc = accw;
         mc_plane fc[4];
-        for (int c = 0; c < nc; c++) {
+        /* a cut-out's outline is its alpha's edge: the colour there can be as dark as
+         * what the cut left outside (a black bumper on a black background) while an edge
+         * of the body's own runs a few pixels in */
+        const mc_plane *src = out->from_alpha ? alpha : ch;
+        const int nsrc = out->from_alpha ? 1 : nc;
+        for (int c = 0; c < nsrc; c++) {
             fc[c] = (mc_plane){rw, rh, (size_t)rw, acc + (size_t)c * RN};
             for (int y = 0; y < rh; y++)
-                memcpy(fc[c].data + (size_t)y * rw, ch[c].data + (size_t)(y + ry0) * ch[c].stride + rx0,
+                memcpy(fc[c].data + (size_t)y * rw, src[c].data + (size_t)(y + ry0) * src[c].stride + rx0,
                        sizeof(float) * (size_t)rw);
             mc_plane_gaussian(&fc[c], p.polish_sigma_px, cs);
         }
         /* the structure tensor (cs is free once the channels are smoothed) */
         mc_plane T[3] = {E, {rw, rh, (size_t)rw, cs}, {rw, rh, (size_t)rw, cs + RN}};
-        mc_edge_tensor(fc, nc, T);
+        mc_edge_tensor(fc, nsrc, T);
         if (pocket) /* as at working resolution: no band edge under a filled pocket */
             clear_pocket_edges(T, rx0, ry0, sx, sy, w, plines, npl, g_pocket, fc, nc, g_chroma, snapy);
         if (fband.on) /* and at full resolution: the polish must not go back to the strip */

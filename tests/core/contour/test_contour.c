@@ -739,6 +739,46 @@ static void bad_frames(void **state)
     free(rgb);
 }
 
+/* A cut-out's outline is its alpha's edge, even where the body is as dark as what the
+ * cut left outside (a black bumper on a cut-out's black) and the body's own edge runs a
+ * few pixels in: a disc, antialiased alpha, dark for its outer 3 px, light inside. */
+static void cut_out_alpha_edge(void **state)
+{
+    (void)state;
+    const int w = 640, h = 360;
+    const double cx = 320.3, cy = 180.6, R = 120;
+    size_t n = (size_t)w * h;
+    float *buf = malloc(sizeof(float) * 4 * n);
+    assert_non_null(buf);
+    mc_plane ch[3];
+    for (int k = 0; k < 3; k++)
+        ch[k] = (mc_plane){w, h, (size_t)w, buf + (size_t)k * n};
+    mc_plane al = {w, h, (size_t)w, buf + 3 * n};
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            double r = hypot(x - cx, y - cy), a = R - r + 0.5;
+            size_t i = (size_t)y * w + x;
+            al.data[i] = (float)(a < 0 ? 0 : a > 1 ? 1 : a);
+            for (int k = 0; k < 3; k++)
+                ch[k].data[i] = r < R - 3 ? 0.8f : r < R + 0.5 ? 0.03f : 0.0f;
+        }
+    mc_contour_result res;
+    assert_int_equal(mc_contour_find(ch, 3, &al, NULL, NULL, &res), MC_OK);
+    assert_true(res.from_alpha);
+    double worst = 0, mean = 0;
+    for (size_t i = 0; i < res.count; i++) {
+        double e = fabs(hypot(res.xy[2 * i] - cx, res.xy[2 * i + 1] - cy) - R);
+        worst = fmax(worst, e);
+        mean += e / (double)res.count;
+    }
+    print_message("cut-out with a dark rim: %zu points, mean %.3f px, max %.3f px off the alpha's edge\n", res.count,
+                  mean, worst);
+    assert_true(mean < 0.15); /* (on the rim's edge 3 px in: 2.9 and 3.7 px) */
+    assert_true(worst < 1.0);
+    mc_contour_result_free(&res);
+    free(buf);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -767,6 +807,7 @@ int main(void)
         cmocka_unit_test(bridge_ends),
         cmocka_unit_test(outer_reading),
         cmocka_unit_test(polish_outer_ridge),
+        cmocka_unit_test(cut_out_alpha_edge),
         cmocka_unit_test(bad_frames),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
