@@ -2,9 +2,11 @@
  * ground truth): for each case, how many frames meet the issue's floor (mean < 0.5 px,
  * p95 < 1 px, max < 3 px), the worst mean, p95 and max, and the frames that miss it.
  * The tests assert the floor on fixed seeds; this prints how far it holds beyond them.
- * usage: contour_seeds [FIRST_SEED [COUNT [grey] [frames]]]   (default 300 30: seeds 300-329
- * per style; grey: only the grey bodies' frames with shadow and band, and with a contact
- * shadow too, the open case; frames: also one line for every frame, "frame STYLE COLOUR
+ * usage: contour_seeds [FIRST_SEED [COUNT [grey|contact] [frames]]]   (default 300 30: seeds
+ * 300-329 per style; grey: only the grey bodies' frames with shadow and band, and with a
+ * contact shadow too, the open case; contact: only the clay and dark bodies' frames with a
+ * contact shadow, the tyres standing in its strip; frames: also one line for every frame,
+ * "frame STYLE COLOUR
  * SEED CONTACT MEAN P95 MAX", so two builds' runs can be compared frame by frame, e.g.
  * with join or paste)
  * cases: clay and dark bodies with a soft shadow and a specular band; grey bodies with
@@ -96,14 +98,16 @@ static size_t missed_evidence(const studio_frame *f, int w, int h, const double 
 int main(int argc, char **argv)
 {
     unsigned first = argc > 1 ? (unsigned)atoi(argv[1]) : 300, count = argc > 2 ? (unsigned)atoi(argv[2]) : 30;
-    int grey_only = 0, frames = 0;
+    int grey_only = 0, contact_only = 0, frames = 0;
     for (int a = 3; a < argc; a++) {
         if (strcmp(argv[a], "grey") == 0)
             grey_only = 1;
+        else if (strcmp(argv[a], "contact") == 0)
+            contact_only = 1;
         else if (strcmp(argv[a], "frames") == 0)
             frames = 1;
         else {
-            fprintf(stderr, "contour_seeds: unknown argument '%s' (grey, frames)\n", argv[a]);
+            fprintf(stderr, "contour_seeds: unknown argument '%s' (grey, contact, frames)\n", argv[a]);
             return 2;
         }
     }
@@ -112,12 +116,16 @@ int main(int argc, char **argv)
         {"grey, shadow and band", {1, 0, 0}, 1, 1, 1, 0},
         {"contact shadow, all colours", {0, 1, 2}, 3, 1, 1, 1},
         {"clean, all colours", {0, 1, 2}, 3, 0, 0, 0},
-    }, grey_cases[] = {
+    };
+    static const sweep_case grey_cases[] = {
         {"grey, shadow and band", {1, 0, 0}, 1, 1, 1, 0},
         {"grey, contact shadow too", {1, 0, 0}, 1, 1, 1, 1},
     };
-    const sweep_case *cases = grey_only ? grey_cases : all_cases;
-    size_t ncases = grey_only ? 2 : 4;
+    static const sweep_case contact_cases[] = {
+        {"clay and dark, contact shadow", {0, 2, 0}, 2, 1, 1, 1},
+    };
+    const sweep_case *cases = grey_only ? grey_cases : contact_only ? contact_cases : all_cases;
+    size_t ncases = grey_only ? 2 : contact_only ? 1 : 4;
     static const char *const style_name[4] = {"sedan", "hatchback", "SUV", "coupe"};
     printf("seeds %u-%u per style and colour, 1280 x 720\n", first, first + count - 1);
     for (size_t k = 0; k < ncases; k++) {
