@@ -697,7 +697,10 @@ static size_t fill_pockets(unsigned char *mask, const mc_plane *wc, const mc_pla
  * a few pixels in. A line without such a peak is cleared from its marks on. From the
  * top, a steep edge there (the gradient across x more than twice that along y) stays:
  * the band's edge runs along the car, and a column near a tail or a nose crosses the
- * outline itself at a slant. A chroma line (from the top) looks for the peak on the
+ * outline itself at a slant. From a side, a flat edge (the gradient along y more than
+ * twice that across x) stays: a row by a tail's corner runs along the deck's outline,
+ * and one with no peak of its own would clear it (sedan 1293 with a contact shadow:
+ * 4.95 px). A chroma line (from the top) looks for the peak on the
  * chroma gradient of the smoothed channels fc (at g_c or more) instead, and sets snap
  * (rw floats, box rows; NAN elsewhere) in its columns: where the chroma residual
  * against the backdrop just above the march first reaches half the sliver's (its
@@ -784,6 +787,8 @@ static void clear_pocket_edges(mc_plane *T, int rx0, int ry0, double sx, double 
             for (int t = from < 0 ? 0 : from; t < n; t++) {
                 if (pl->dir == 0 && T[0].data[at[t]] > 2 * T[1].data[at[t]])
                     continue; /* a steep edge (within 35 degrees of upright): a tail's outline, not the band's */
+                if (pl->dir != 0 && T[1].data[at[t]] > 2 * T[0].data[at[t]])
+                    continue; /* from the side, a flat one: a row along a deck runs along its outline */
                 for (int c = 0; c < 3; c++)
                     T[c].data[at[t]] = 0;
             }
@@ -819,7 +824,10 @@ static int in_floor_band(const floor_band *fb, double x, double y)
  * is followed up while it stays a run of its own (a tyre above the ground, below the
  * body); the circle through its edges (least squares on c^2 + y^2 = 2 y yc + k, c the
  * half width) then says which pixels of the strip's rows are the tyre's, and the rest
- * around it is cleared. */
+ * around it is cleared. The circle must reach down to within 1.5 px and a quarter of the
+ * strip's thickness of the strip's bottom (a dark SUV's rear tyre, 1485 with a contact
+ * shadow, ended 1.5 px short of a 9 px strip: kept whole, the contour ran along the
+ * strip, 15.8 px). */
 static void trim_tyre_feet(unsigned char *mask, int w, int h, int ys, int ybot, int strip, floor_band *fb)
 {
     int ya = ys - 1;
@@ -876,9 +884,9 @@ static void trim_tyre_feet(unsigned char *mask, int w, int h, int ys, int ybot, 
                R2 = k + yc * yc;
         cx /= rows > 0 ? rows : 1;
         double R = fit && R2 > 0 ? sqrt(R2) : 0;
-        if (!(R > 0) || yc >= ybot || yc + R < ybot - 1.5) {
-            /* no circle that reaches the floor (a tyre flattened where it stands, or no
-             * tyre): its columns are kept as they are */
+        if (!(R > 0) || yc >= ybot || yc + R < ybot - 1.5 - 0.25 * strip) {
+            /* no circle that reaches the floor, to a quarter of the strip (a tyre
+             * flattened where it stands, or no tyre): its columns are kept as they are */
             if (fb->nk < 4) {
                 fb->kx0[fb->nk] = xa;
                 fb->kx1[fb->nk] = xb;

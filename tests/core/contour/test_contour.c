@@ -172,7 +172,11 @@ static void contact_shadow(void **state)
      * polish followed the band's edge down there and came back by a jump, a notch 8 px
      * deep (seed 319), now dropped */
     worst = fmax(worst, contact_frame(3, 1, 319));
-    print_message("contact shadow: 37 frames, worst max %.2f px\n", worst);
+    /* and a dark SUV whose rear tyre's circle, fitted at working resolution, ends 1.5 px
+     * short of the strip's bottom: it must still cut the strip under the tyre (15.8 px,
+     * the contour along the strip, where the circle had to reach within 1.5 px) */
+    worst = fmax(worst, contact_frame(2, 2, 1485));
+    print_message("contact shadow: 38 frames, worst max %.2f px\n", worst);
 }
 
 static void grey_band_seeds(void **state)
@@ -367,6 +371,16 @@ static void bridge_lobes(void **state)
     (void)state;
     static const int cases[][3] = {{0, 1106, 1}, {0, 607, 1}, {0, 809, 1}, {3, 437, 0}};
     grey_cases("bridge lobes", cases, (int)(sizeof cases / sizeof cases[0]), 0);
+}
+
+/* A pocket's side lines no longer clear the edges that run along them: the rows by the
+ * tail's corner of sedan 1293 with a contact shadow, with no peak of their own, had
+ * cleared the deck's own outline (4.95 -> 1.35 px). */
+static void side_pockets(void **state)
+{
+    (void)state;
+    static const int cases[][3] = {{0, 1293, 1}};
+    grey_cases("side pockets", cases, 1, 0);
 }
 
 /* A dip round the top's corner under a band at the backdrop's brightness: the contour
@@ -801,6 +815,7 @@ int main(void)
         cmocka_unit_test(tinted_notches),
         cmocka_unit_test(bridge_lobes),
         cmocka_unit_test(band_corners),
+        cmocka_unit_test(side_pockets),
         cmocka_unit_test(bulge_corners),
         cmocka_unit_test(chroma_band_reach),
         cmocka_unit_test(spikes_and_corners),
