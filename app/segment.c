@@ -54,8 +54,13 @@ mc_status mc_segment_contour(const mc_plane *ch, int nc, const mc_plane *alpha, 
     double t0 = mc_now_ms();
     st = mc_segment_grabcut(ch, nc, 0, 0, &a);
     info->ms_segment = mc_now_ms() - t0;
-    if (!st) {
-        st = mc_contour_find_ws(ch, nc, &a, NULL, prm, ws, out);
+    if (!st) { /* GrabCut's mask is rough: the colours' edges refine it */
+        mc_contour_params pm;
+        memset(&pm, 0, sizeof pm);
+        if (prm)
+            pm = *prm;
+        pm.alpha_is_mask = 1;
+        st = mc_contour_find_ws(ch, nc, &a, NULL, &pm, ws, out);
         info->segmented = !st;
     }
     free(a.data);

@@ -187,6 +187,10 @@ typedef struct mc_contour_params {
                               mask (by default it is found and left out) */
     int keep_debug;        /* nonzero: the result keeps the working-resolution edge map, GVF
                               field and object mask (for --debug pictures) */
+    int alpha_is_mask;     /* nonzero: the alpha is a rough object mask (a segmentation's), its
+                              edge refined on the colours' edges; by default it is a cut-out's
+                              alpha, whose own edge is the outline (the edge map and the polish
+                              are taken on it) */
 } mc_contour_params;
 
 /** What mc_contour_find found. The contour is in input-image pixel coordinates (pixel
