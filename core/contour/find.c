@@ -3572,8 +3572,9 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
     }
     mc_mask_trace(mask, w, h, poly, cap, &np);
     /* edge map and GVF at working resolution; a cut-out's from its alpha (see the polish) */
+    const int alpha_edge = out->from_alpha && !p.alpha_is_mask;
     int ne = nc;
-    if (out->from_alpha && !p.alpha_is_mask) {
+    if (alpha_edge) {
         mc_plane_resize(alpha, &wc[0]);
         mc_plane_gaussian(&wc[0], p.sigma_px, scratch);
         ne = 1;
@@ -3672,8 +3673,8 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         /* a cut-out's outline is its alpha's edge: the colour there can be as dark as
          * what the cut left outside (a black bumper on a black background) while an edge
          * of the body's own runs a few pixels in */
-        const mc_plane *src = out->from_alpha && !p.alpha_is_mask ? alpha : ch;
-        const int nsrc = out->from_alpha && !p.alpha_is_mask ? 1 : nc;
+        const mc_plane *src = alpha_edge ? alpha : ch;
+        const int nsrc = alpha_edge ? 1 : nc;
         for (int c = 0; c < nsrc; c++) {
             fc[c] = (mc_plane){rw, rh, (size_t)rw, acc + (size_t)c * RN};
             for (int y = 0; y < rh; y++)
