@@ -3672,7 +3672,9 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
         mc_plane fc[4];
         /* a cut-out's outline is its alpha's edge: the colour there can be as dark as
          * what the cut left outside (a black bumper on a black background) while an edge
-         * of the body's own runs a few pixels in */
+         * of the body's own runs a few pixels in; smoothed twice as much, for an alpha's
+         * edge can be a staircase of whole pixels that the polish would follow tooth by
+         * tooth (the RAV4's nose) */
         const mc_plane *src = alpha_edge ? alpha : ch;
         const int nsrc = alpha_edge ? 1 : nc;
         for (int c = 0; c < nsrc; c++) {
@@ -3680,7 +3682,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             for (int y = 0; y < rh; y++)
                 memcpy(fc[c].data + (size_t)y * rw, src[c].data + (size_t)(y + ry0) * src[c].stride + rx0,
                        sizeof(float) * (size_t)rw);
-            mc_plane_gaussian(&fc[c], p.polish_sigma_px, cs);
+            mc_plane_gaussian(&fc[c], alpha_edge ? 2 * p.polish_sigma_px : p.polish_sigma_px, cs);
         }
         /* the structure tensor (cs is free once the channels are smoothed) */
         mc_plane T[3] = {E, {rw, rh, (size_t)rw, cs}, {rw, rh, (size_t)rw, cs + RN}};

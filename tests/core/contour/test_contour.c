@@ -787,8 +787,8 @@ static void cut_out_alpha_edge(void **state)
     }
     print_message("cut-out with a dark rim: %zu points, mean %.3f px, max %.3f px off the alpha's edge\n", res.count,
                   mean, worst);
-    assert_true(mean < 0.15); /* (on the rim's edge 3 px in: 2.9 and 3.7 px) */
-    assert_true(worst < 1.0);
+    assert_true(mean < 0.1); /* (on the rim's edge 3 px in: 2.9 and 3.7 px) */
+    assert_true(worst < 0.5);
     mc_contour_result_free(&res);
     free(buf);
 }
