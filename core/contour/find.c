@@ -1708,6 +1708,29 @@ static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx
     return chroma_project(c, back, dv, dl, nc) >= (lb - lk < -LUMA ? DARK_ON : ON);
 }
 
+/* Whether a band a little brighter than the backdrop lies inwards of the point x, y (on
+ * the frame ch, nc planes) along the unit normal nx, ny (pointing in) down to depth px,
+ * told by its luminance alone (a grey body's band can carry no tint the JPEG keeps):
+ * each sample averaged over 7 px across the line, half way down the frame is 2.5/255 to
+ * 8/255 brighter than the backdrop 4 to 6 px out, and 1.5 px in it has risen by 0.3 of
+ * that or more: the point lies on the band's faint outer step, not out over the
+ * backdrop (coupe 1092's corner, whose curve bowed 3 px out past a band 3.8/255
+ * brighter, has the backdrop's level 1.5 px in). */
+static int luma_band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth)
+{
+    const float LO = 2.5f / 255, HI = 8.0f / 255, RISEN = 0.3f;
+    const double NEAR = 1.5;
+    float c[4], lu, lk = 0, lb, l1;
+    for (int s = 4; s <= 6; s++) {
+        chroma_across(ch, nc, x, y, nx, ny, -ny, nx, -s, c, &lu);
+        lk += lu / 3;
+    }
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0.5 * depth, c, &lb);
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, NEAR, c, &l1);
+    const float rise = lb - lk;
+    return rise >= LO && rise <= HI && l1 - lk >= RISEN * rise;
+}
+
 /* A grey body's top where a highlight band meets the outline at the backdrop's own
  * brightness has no luminance edge for a stretch: the contour, last of all, may still
  * lie on the band's lower edge, 2 to 8 px inside, under a band that only its chroma
@@ -2655,17 +2678,23 @@ static double inside_chord(const double *P, long i, long j, double sg)
  * lies on it (coupe 314's tail); a pocket of the backdrop under an overhang is of the
  * backdrop's chroma there (the CR-V's roof spoiler: 0.0 of it; a test for any chroma
  * 2/255 off the backdrop's took JPEG's colour fringes in the white for a band, and the
- * contour went 9 px out over the pocket). Of those, from the latest start (the roof's
- * last straight run before the drop; one further back bowed out 1-2 px past the truth,
- * coupe 707 1.59 against 1.32 px), the end whose chord the dip lies deepest inside:
- * where the outline comes out of the band. Returns whether there is one: its ends (*bi,
+ * contour went 9 px out over the pocket). Or, where the body's chroma is no different
+ * (a grey body on a grey backdrop, the JPEG's chroma within 1/255 of it), over a dip 4.5
+ * px or more inside its chord, the band's faint luminance step at the curve
+ * (luma_band_inside: coupe 1362's tail, both cases, a band 3.5/255 brighter than the
+ * backdrop round the corner, 8.54 and 5.31 -> 1.19 and 1.49 px; a dip 4.5 px inside its
+ * chord with the chroma's say took coupes 1222, 437, 824 and 705 with a contact shadow
+ * past their corners, 1222 1.35 -> 3.21 px, 705 2.35 -> 4.02). Of those, from the
+ * latest start (the roof's last straight run before the drop; one further back bowed
+ * out 1-2 px past the truth, coupe 707 1.59 against 1.32 px), the end whose chord the
+ * dip lies deepest inside: where the outline comes out of the band. Returns whether there is one: its ends (*bi,
  * *bj), end tangents bT and depth inside its chord *bin. */
 static int corner_in_band(const double *P, long n, const unsigned char *dent, long ilo, long ihi, long jlo, long reach,
                           double sg, const mc_plane *ch, int nc, double ox, double oy, long *bi, long *bj, double *bT,
                           double *bin)
 {
     enum { FK = 8 };
-    const double FLAT = 0.6, TURN = 0.25, DOT = -0.34, DEPTH = 3.0, OUT = 0.5, STEEP = 1.6, IN = 6.0;
+    const double FLAT = 0.6, TURN = 0.25, DOT = -0.34, DEPTH = 3.0, OUT = 0.5, STEEP = 1.6, IN = 4.5, IN_TINT = 6.0;
     int found = 0;
     if (!ch || nc < 3)
         return 0;
@@ -2693,7 +2722,8 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
             /* inwards from the curve to the deepest point and on */
             const double cx = hx[d.s], cy = hy[d.s];
             const double nx = (P[2 * d.q] - cx) / d.depth, ny = (P[2 * d.q + 1] - cy) / d.depth;
-            if (!band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 1))
+            if (!(in >= IN_TINT && band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 1)) &&
+                !luma_band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth))
                 continue;
             found = 1;
             *bi = i;

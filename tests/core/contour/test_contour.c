@@ -400,13 +400,16 @@ static void side_pockets(void **state)
  * 2.08 and 1.38 px; sedan 1387's deck into its tail, 7.73 -> 1.51). And a band that
  * crosses the tail's side at the backdrop's brightness, half way from the curve to the
  * dip 10-12/255 darker than the backdrop, the curve on the body's rim (coupe 1344, both
- * cases, 7.69 and 7.88 -> 1.41 and 1.61 px). */
+ * cases, 7.69 and 7.88 -> 1.41 and 1.61 px). And a grey band with no tint to tell it,
+ * 3.5/255 brighter than the backdrop round the corner, told by its faint step (coupe
+ * 1362, both cases, 8.54 and 5.31 -> 1.19 and 1.49 px), with coupe 1222, whose corner
+ * is its own (3.21 px where a dip 4.5 px inside its chord had the chroma's say). */
 static void band_corners(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 707, 0},  {0, 426, 0},  {0, 633, 0},  {3, 314, 0},  {3, 314, 1},
-                                   {0, 505, 1},  {3, 1092, 0}, {3, 1296, 0}, {3, 1358, 0}, {3, 1358, 1},
-                                   {0, 1387, 0}, {3, 1344, 0}, {3, 1344, 1}};
+    static const int cases[][3] = {{3, 707, 0},  {0, 426, 0},  {0, 633, 0},  {3, 314, 0},  {3, 314, 1},  {0, 505, 1},
+                                   {3, 1092, 0}, {3, 1296, 0}, {3, 1358, 0}, {3, 1358, 1}, {0, 1387, 0}, {3, 1344, 0},
+                                   {3, 1344, 1}, {3, 1362, 0}, {3, 1362, 1}, {3, 1222, 0}};
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
