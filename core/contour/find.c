@@ -1397,10 +1397,17 @@ static size_t apply_moves(double *xy, size_t n, double *off, unsigned char *move
  * it, more than 0.35 of its rise over the 3 px across it; a step's inner shoulder is
  * flat, so a sharp edge, or a blurred one up to about 2.5 px, is left alone), its
  * outermost departure past T (4x the noise beyond, 3/255 and 5 % of the rise, for 1 px
- * inwards) starts a search for the edge: the half-level crossing of the profile's level
- * 2 px inside the estimate, refined until it settles (a step's settles on the step, a
- * sliver's on the sliver's), and no more than 1 px inside the departure's foot (a
- * falloff from the outline with no step of its own walks the search down the ramp). An
+ * inwards) starts a search for the edge; with other, only a departure to the other side
+ * of the backdrop's level does, and the profile is searched with that sign (a band a
+ * few levels brighter than the backdrop over a darker body: its faint outer step; run
+ * last, after the chroma's reach: coupe 1473's roof with a contact shadow, 6.25 -> 2.58
+ * px; run with the first pass, a part of coupe 1362's corner moved and what was left
+ * was too rough for corner_in_band, 1.19 -> 5.15 px; with the second, before the
+ * chroma's reach, coupe 530's deck kept the step's points 3 px in where the chroma
+ * takes them out, 2.59 -> 3.28). The search: the half-level crossing of the profile's
+ * level 2 px inside the estimate, refined until it settles (a step's settles on the
+ * step, a sliver's on the sliver's), and no more than 1 px inside the departure's foot
+ * (a falloff from the outline with no step of its own walks the search down the ramp). An
  * edge 1.25 to 8 px out moves the point there, unless that lands on a protrusion the
  * minimum width cut off (cut: working resolution w x h, scales sx, sy; may be NULL).
  * The moves, as vectors (a point at a kink takes its neighbours' move, not theirs along
@@ -1408,7 +1415,7 @@ static size_t apply_moves(double *xy, size_t n, double *off, unsigned char *move
  * counts as 0) and, where longer, the 5-point mean of it (a run's ends ramp out rather
  * than step). Returns the points moved. */
 static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy,
-                               const unsigned char *cut, int w, int h, double sx, double sy)
+                               const unsigned char *cut, int w, int h, double sx, double sy, int other)
 {
     if (n < 8)
         return 0;
@@ -1453,12 +1460,16 @@ static size_t reach_outer_step(double *xy, size_t n, const mc_plane *ch, int nc,
         float T = fmaxf(fmaxf(4 * noise, 3.0f / 255), 0.05f * dl);
         int kd = -1;
         for (int k = KB - K0 - 1; k >= 2; k--)
-            if (pr[k] > T && pr[k - 1] > T && pr[k - 2] > T) {
+            if ((pr[k] > T && pr[k - 1] > T && pr[k - 2] > T) ||
+                (other && pr[k] < -T && pr[k - 1] < -T && pr[k - 2] < -T)) {
                 kd = k;
                 break;
             }
-        if (kd < 0)
+        if (kd < 0 || (other && pr[kd] > 0))
             continue;
+        if (pr[kd] < 0) /* the other side: its step, searched the same way */
+            for (int k = 0; k < NK; k++)
+                pr[k] = -pr[k];
         /* the edge: the step's half-level crossing, refined from the departure on */
         double e = step * (kd + K0), es = -1e30;
         for (int round = 0; round < 6; round++) {
@@ -3791,7 +3802,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 }
             }
             if (on_backdrop)
-                out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
+                out->departed = reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy, 0);
             if (pocket)
                 nr = snap_to_chroma(res, nr, snapy, rw, ch, nc, rx0, ry0);
             nr = cut_loops(res, nr, 40);
@@ -3832,9 +3843,12 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
             if (on_backdrop) {
                 /* a bridge's curve can end up short of a faint step that the contour before it
                  * was too far in to see (sedan 820's deck: 3.05 -> 1.86 px) */
-                out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy);
+                out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy, 0);
                 unsigned char *moved = calloc(nr ? nr : 1, 1); /* NULL: drop_spikes takes no bulge */
                 out->chroma_moved = reach_chroma_band(res, nr, ch, nc, rx0, ry0, moved);
+                /* then a band brighter than the backdrop over a darker body (or darker over a
+                 * brighter one): its faint outer step */
+                out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy, 1);
                 /* and a bridge's curve bowed out over the backdrop goes back in onto a tint */
                 out->chroma_retreated = retreat_to_chroma(res, nr, ch, nc, rx0, ry0);
                 nr = fill_tinted_notches(res, nr, ch, nc, rx0, ry0, p.spacing_px);

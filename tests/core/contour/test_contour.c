@@ -249,6 +249,19 @@ static void thin_sliver(void **state)
     }
 }
 
+/* A grey coupe's roof under a band a few levels brighter than the backdrop, over the
+ * body's darker shading, with a contact shadow (seed 1473): the contour dipped 5 px in
+ * to the band's lower edge (6.25 px). The last outer-step pass takes the departures to
+ * the other side of the backdrop's level, and the points move out to the band's faint
+ * outer step. */
+static void bright_band_step(void **state)
+{
+    (void)state;
+    size_t departed;
+    scored_case(3, 1, 1473, 1, NULL, &departed, NULL, NULL);
+    assert_true(departed > 0);
+}
+
 enum { WANT_CHROMA = 1, WANT_OUTER = 2 };
 
 /* the grey frames cases[k] = {style, seed, contact} through scored_case (floor asserted
@@ -810,6 +823,7 @@ int main(void)
         cmocka_unit_test(contact_shadow),
         cmocka_unit_test(band_slit),
         cmocka_unit_test(thin_sliver),
+        cmocka_unit_test(bright_band_step),
         cmocka_unit_test(top_dips),
         cmocka_unit_test(deck_ends),
         cmocka_unit_test(bridges_off_backdrop),
