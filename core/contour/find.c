@@ -2698,8 +2698,8 @@ static double inside_chord(const double *P, long i, long j, double sg)
  * past their corners, 1222 1.35 -> 3.21 px, 705 2.35 -> 4.02). Of those, from the
  * latest start (the roof's last straight run before the drop; one further back bowed
  * out 1-2 px past the truth, coupe 707 1.59 against 1.32 px), the end whose chord the
- * dip lies deepest inside: where the outline comes out of the band. Returns whether there is one: its ends (*bi,
- * *bj), end tangents bT and depth inside its chord *bin. */
+ * dip lies deepest inside: where the outline comes out of the band. Returns whether
+ * there is one: its ends (*bi, *bj), end tangents bT and depth inside its chord *bin. */
 static int corner_in_band(const double *P, long n, const unsigned char *dent, long ilo, long ihi, long jlo, long reach,
                           double sg, const mc_plane *ch, int nc, double ox, double oy, long *bi, long *bj, double *bT,
                           double *bin)
