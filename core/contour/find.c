@@ -1681,6 +1681,33 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
     return v / (dd * dd);
 }
 
+/* The samples band_inside and backdrop_half_way take on the frame ch (nc planes) along
+ * the line inwards from the point x, y along the unit normal nx, ny (pointing in), each
+ * averaged over 7 px across the line: the backdrop 4 to 6 px out, half way down to depth
+ * px, and the body 3 px past depth, as its chroma less the backdrop's */
+typedef struct {
+    float back[4], lk; /* the backdrop's chroma and luminance */
+    float half[4], lh; /* half way's */
+    float dv[4], dl;   /* the body's chroma less the backdrop's, and its size */
+} band_probe;
+
+static band_probe probe_band(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth)
+{
+    const double BODY = 3.0;
+    band_probe b = {{0, 0, 0, 0}, 0, {0, 0, 0, 0}, 0, {0, 0, 0, 0}, 0};
+    float c[4], body[4], lu;
+    for (int s = 4; s <= 6; s++) {
+        chroma_across(ch, nc, x, y, nx, ny, -ny, nx, -s, c, &lu);
+        for (int k = 0; k < nc; k++)
+            b.back[k] += c[k] / 3;
+        b.lk += lu / 3;
+    }
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0.5 * depth, b.half, &b.lh);
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, depth + BODY, body, &lu);
+    b.dl = chroma_apart(body, b.back, nc, b.dv);
+    return b;
+}
+
 /* Whether a band of the body's chroma at the backdrop's brightness lies inwards of the
  * point x, y (on the frame ch, nc planes) along the unit normal nx, ny (pointing in)
  * down to depth px: each sample averaged over 7 px across the line, the body 3 px past
@@ -1688,7 +1715,11 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
  * half way down the frame must be of the body's chroma (0.5 or more of that difference)
  * at the backdrop's brightness (to 3/255). With bright, also a band up to 6/255 brighter
  * than the backdrop, where the point itself is of the body's chroma too (0.8 or more): a
- * point out over the chroma's bleed past the outline is not; or one darker than the
+ * point out over the chroma's bleed past the outline is not, unless the outline's dark
+ * rim lies just inside it (the frame 1.5 px in 3/255 or more darker than the backdrop:
+ * sedan 1451's corner with a contact shadow, its curve 0.34-0.39 of the chroma in
+ * JPEG's bleed, the rim 5.5-6.9/255 darker; coupe 1092's curve has the backdrop's level
+ * there); or one darker than the
  * backdrop, where the point is half of the body's chroma or more: half way lies on the
  * body's own shading, and the point (on the curve) on its rim, not out over the
  * backdrop (coupe 1344's tail, both cases: the band crosses the tail's side at the
@@ -1696,27 +1727,25 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
  * 1.61 px). */
 static int band_inside(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth, int bright)
 {
-    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255, BRIGHT = 6.0f / 255, ON = 0.8f, DARK_ON = 0.5f;
-    const double BODY = 3.0;
-    float back[4] = {0, 0, 0, 0}, band[4], body[4], c[4], lu, lk = 0, lb;
-    for (int s = 4; s <= 6; s++) {
-        chroma_across(ch, nc, x, y, nx, ny, -ny, nx, -s, c, &lu);
-        for (int k = 0; k < nc; k++)
-            back[k] += c[k] / 3;
-        lk += lu / 3;
-    }
-    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0.5 * depth, band, &lb);
-    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, depth + BODY, body, &lu);
-    float dv[4];
-    const float dl = chroma_apart(body, back, nc, dv);
-    if (!(dl >= TINT && chroma_project(band, back, dv, dl, nc) >= PROJ))
+    const float TINT = 2.5f / 255, PROJ = 0.5f, LUMA = 3.0f / 255, BRIGHT = 6.0f / 255, ON = 0.8f, DARK_ON = 0.5f,
+                RIM = 3.0f / 255;
+    const double RIM_IN = 1.5;
+    const band_probe b = probe_band(ch, nc, x, y, nx, ny, depth);
+    const float *back = b.back, *dv = b.dv, dl = b.dl, lk = b.lk, lb = b.lh;
+    float c[4], lu;
+    if (!(dl >= TINT && chroma_project(b.half, back, dv, dl, nc) >= PROJ))
         return 0;
     if (fabsf(lb - lk) <= LUMA)
         return 1;
     if (!bright || !(lb - lk <= BRIGHT))
         return 0;
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0, c, &lu); /* the point itself */
-    return chroma_project(c, back, dv, dl, nc) >= (lb - lk < -LUMA ? DARK_ON : ON);
+    if (chroma_project(c, back, dv, dl, nc) >= (lb - lk < -LUMA ? DARK_ON : ON))
+        return 1;
+    if (lb - lk < LUMA) /* (a darker band: no rim to tell) */
+        return 0;
+    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, RIM_IN, c, &lu);
+    return lu - lk <= -RIM;
 }
 
 /* Whether a band a little brighter than the backdrop lies inwards of the point x, y (on
@@ -1740,6 +1769,17 @@ static int luma_band_inside(const mc_plane *ch, int nc, double x, double y, doub
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, NEAR, c, &l1);
     const float rise = lb - lk;
     return rise >= LO && rise <= HI && l1 - lk >= RISEN * rise;
+}
+
+/* Whether the frame ch (nc planes) inwards of the point x, y along the unit normal nx, ny
+ * (pointing in) is of the backdrop's chroma half way down to depth px where the body is
+ * tinted (probe_band's samples): the body's chroma differs from the backdrop's by 2.5/255
+ * or more (as band_inside), and half way lies under 0.35 of that difference from it. */
+static int backdrop_half_way(const mc_plane *ch, int nc, double x, double y, double nx, double ny, double depth)
+{
+    const float TINT = 2.5f / 255, PROJ = 0.35f;
+    const band_probe b = probe_band(ch, nc, x, y, nx, ny, depth);
+    return b.dl >= TINT && chroma_project(b.half, b.back, b.dv, b.dl, nc) < PROJ;
 }
 
 /* A grey body's top where a highlight band meets the outline at the backdrop's own
@@ -2590,6 +2630,7 @@ typedef struct {
     double depth;   /* the farthest of its points inside the curve */
     double outside; /* the farthest outside it */
     double steep;   /* the largest change of the signed depth over two points */
+    long sq;        /* the later of those two points (-1: none) */
     long q;         /* the deepest point (-1: none inside) */
     int s;          /* the curve's sample nearest it */
     int cut;        /* stopped where a point lay farther outside than out_stop (the rest unset) */
@@ -2602,7 +2643,7 @@ typedef struct {
 MC_VEC static dip_depth dip_against_curve(const double *P, long i, long j, const double *hx, const double *hy,
                                           const double *tx, const double *ty, double sg, double out_stop)
 {
-    dip_depth r = {0, 0, 0, -1, 0, 0};
+    dip_depth r = {0, 0, 0, -1, -1, 0, 0};
     double d1 = 0, d2 = 0;
     for (long q = i + 1; q < j; q++) {
         /* squared distances to the samples (a plain loop), their least in four running
@@ -2642,8 +2683,10 @@ MC_VEC static dip_depth dip_against_curve(const double *P, long i, long j, const
             }
         }
         double ds = side > 0 ? dmin : -dmin; /* the depth's change over 2 points */
-        if (q >= i + 3 && fabs(ds - d2) > r.steep)
+        if (q >= i + 3 && fabs(ds - d2) > r.steep) {
             r.steep = fabs(ds - d2);
+            r.sq = q;
+        }
         d2 = d1;
         d1 = ds;
     }
@@ -2695,7 +2738,14 @@ static double inside_chord(const double *P, long i, long j, double sg)
  * (luma_band_inside: coupe 1362's tail, both cases, a band 3.5/255 brighter than the
  * backdrop round the corner, 8.54 and 5.31 -> 1.19 and 1.49 px; a dip 4.5 px inside its
  * chord with the chroma's say took coupes 1222, 437, 824 and 705 with a contact shadow
- * past their corners, 1222 1.35 -> 3.21 px, 705 2.35 -> 4.02). Of those, from the
+ * past their corners, 1222 1.35 -> 3.21 px, 705 2.35 -> 4.02). Nor may the contour have
+ * come up out of the band onto the outline well before j: half way from the deepest point
+ * to j, where it lies 1.5 px or more inside the curve, the frame half way between them is
+ * not of the backdrop's chroma under a tinted body (backdrop_half_way: coupe 1501's deck
+ * runs straight on to the corner, and the contour on it, back on the outline 23 points
+ * before the corner's end, lay 3.6 px under the curve, half way 0.28 of the body's
+ * chroma; coupes 707 and 1358 and sedan 1387, the contour on the band's edge up to the
+ * corner, 0.52-0.97). Of those, from the
  * latest start (the roof's last straight run before the drop; one further back bowed
  * out 1-2 px past the truth, coupe 707 1.59 against 1.32 px), the end whose chord the
  * dip lies deepest inside: where the outline comes out of the band. Returns whether
@@ -2705,7 +2755,8 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
                           double *bin)
 {
     enum { FK = 8 };
-    const double FLAT = 0.6, TURN = 0.25, DOT = -0.34, DEPTH = 3.0, OUT = 0.5, STEEP = 1.6, IN = 4.5, IN_TINT = 6.0;
+    const double FLAT = 0.6, TURN = 0.25, DOT = -0.34, DEPTH = 3.0, OUT = 0.5, STEEP = 1.6, IN = 4.5, IN_TINT = 6.0,
+                 UP_DEPTH = 1.5;
     int found = 0;
     if (!ch || nc < 3)
         return 0;
@@ -2736,6 +2787,15 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
             if (!(in >= IN_TINT && band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth, 1)) &&
                 !luma_band_inside(ch, nc, ox + cx, oy + cy, nx, ny, d.depth))
                 continue;
+            /* and where the contour has come up again, half way from the deepest point to j,
+             * the curve is not out over the backdrop */
+            const long mq = (d.q + j) / 2;
+            const dip_depth e = dip_against_curve(P, mq - 1, mq + 1, hx, hy, tx, ty, sg, INFINITY);
+            if (e.q >= 0 && e.depth >= UP_DEPTH) {
+                const double ux = P[2 * mq] - hx[e.s], uy = P[2 * mq + 1] - hy[e.s];
+                if (backdrop_half_way(ch, nc, ox + hx[e.s], oy + hy[e.s], ux / e.depth, uy / e.depth, e.depth))
+                    continue;
+            }
             found = 1;
             *bi = i;
             *bj = j;
@@ -2759,8 +2819,11 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
  * both, so the frame decides: the lobe's middle (half way from the chord to its apex, 0.5
  * px out or more) against the backdrop 4 to 6 px beyond the apex, each averaged over 7 px
  * along the chord, under 1.5/255 apart in every channel (607's band is 3-4/255 brighter
- * there, 1106's backdrop is within 1/255). The frame ch (nc planes; NULL: never), xy's
- * origin in it ox, oy; sg the outline's orientation. */
+ * there, 1106's backdrop is within 1/255). Such a bridge is then its chord, not only
+ * where the lobe was: an S whose outward lobe the outline does not follow is no S, and
+ * its inward lobe sagged under a straight fastback (coupe 1310: 3.59 px under it, held
+ * to the chord only outwards; 2.43 as a chord). The frame ch (nc planes; NULL: never),
+ * xy's origin in it ox, oy; sg the outline's orientation. */
 static int lobe_over_backdrop(const mc_plane *ch, int nc, double ox, double oy, double ix, double iy, double jx,
                               double jy, const double *bT, double sg)
 {
@@ -2795,18 +2858,6 @@ static int lobe_over_backdrop(const mc_plane *ch, int nc, double ox, double oy, 
         if (fabsf(cin[k] - cout[k]) >= 1.5f / 255)
             return 0;
     return 1;
-}
-
-/* (x, y) onto the chord from (ix, iy) to (jx, jy) where it lies out past it (sg: the
- * outline's orientation) */
-static void onto_chord(double ix, double iy, double jx, double jy, double sg, double *x, double *y)
-{
-    const double L = hypot(jx - ix, jy - iy), cx = (jx - ix) / L, cy = (jy - iy) / L;
-    const double o = -sg * (cx * (*y - iy) - cy * (*x - ix));
-    if (o > 0) {
-        *x -= o * sg * cy;
-        *y += o * sg * cx;
-    }
 }
 
 /* Bridges notches: where the outline meets a highlight band at the backdrop's own
@@ -2846,7 +2897,11 @@ static void onto_chord(double ix, double iy, double jx, double jy, double sg, do
  * curve then takes their directions). Then the dip (its marks grouped over 64 px) may
  * reach 80 px (96 with decks) if the flanks keep within 11 degrees of each other: a
  * long dip is bridged along one deck, never round a corner. Failing that, the same reach may start up to 16
- * points before the dip (the drop to the band's edge can be long and rounded). A dip
+ * points before the dip (the drop to the band's edge can be long and rounded). Either
+ * long reach bridges the dip its marks make: its deepest point or its drop (the largest
+ * change of depth) lies among them, to F points past the last (from two marks at a rear
+ * window's concave foot the late start reached a band's notch 85 points on, its chord
+ * 3 px out over the concave outline between: sedan 1493, 3.19 -> 2.19 px). A dip
  * longer than 64 px must lie 6 px or more inside its chord, and its points may then lie
  * outside the curve by a tenth of its depth (a 10 px dip's rough end): a band along a
  * long deck at the backdrop's brightness leaves a deep dip (sedan 1029's deck, 73 px:
@@ -2883,8 +2938,7 @@ static void onto_chord(double ix, double iy, double jx, double jy, double sg, do
  * fitted flanks' bridge, which ends on the band's edge short of the corner, 7.4 inside
  * the corner's).
  * A bridge whose curve is an S with its outward lobe over the backdrop of the frame ch
- * (nch planes, xy's origin in it ox, oy; NULL: no frame) is held to its chord there
- * (lobe_over_backdrop).
+ * (nch planes, xy's origin in it ox, oy; NULL: no frame) is its chord (lobe_over_backdrop).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
                              int strict_long, int decks, const mc_plane *ch, int nch, double ox, double oy)
@@ -3020,6 +3074,11 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                     const double depth = dd.depth, outside = dd.outside, steep = dd.steep;
                     if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
                         continue;
+                    /* the long reach bridges this dip: its deepest point or its drop lies
+                     * among the dip's marks (to F points past the last), not at another
+                     * dip further on */
+                    if (stage >= 2 && dd.q > g1 + F && dd.sq > g1 + F)
+                        continue;
                     const double ux = (jx - ix) / L, uy = (jy - iy) / L;
                     double bulge = 0; /* how far the curve goes out past the chord */
                     for (int s = 0; s <= M; s++)
@@ -3097,12 +3156,13 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         }
         m = mlast + (size_t)(bi - qlast) + 1; /* back to bi, which stays */
         double ix = P[2 * bi], iy = P[2 * bi + 1], jx = P[2 * bj], jy = P[2 * bj + 1], len = 0, px = ix, py = iy;
-        const int held = lobe_over_backdrop(ch, nch, ox, oy, ix, iy, jx, jy, bT, sg); /* the lobe onto the chord */
+        if (lobe_over_backdrop(ch, nch, ox, oy, ix, iy, jx, jy, bT, sg)) { /* the chord, tangent to itself */
+            bT[0] = bT[2] = jx - ix;
+            bT[1] = bT[3] = jy - iy;
+        }
         for (int s = 1; s <= 4 * M; s++) {
             double x, y;
             hermite_at(ix, iy, jx, jy, bT, (double)s / (4 * M), &x, &y);
-            if (held)
-                onto_chord(ix, iy, jx, jy, sg, &x, &y);
             len += hypot(x - px, y - py);
             px = x;
             py = y;
@@ -3110,8 +3170,6 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         int ns = (int)(len / spacing + 0.5);
         for (int s = 1; s < ns && m + 2 < ocap; s++) { /* near enough uniform in length */
             hermite_at(ix, iy, jx, jy, bT, (double)s / ns, &out[2 * m], &out[2 * m + 1]);
-            if (held)
-                onto_chord(ix, iy, jx, jy, sg, &out[2 * m], &out[2 * m + 1]);
             m++;
         }
         k = qlast = bj;

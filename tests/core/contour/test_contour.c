@@ -314,17 +314,20 @@ static void top_dips(void **state)
  * deepest chord (607 5.46 -> 1.52, 3.59 -> 2.28; 809 with one 3.24 -> 2.12; from further
  * back, 809 4.49 -> 2.28 and 811 3.53 -> 2.26) bridge them to where the outline comes
  * out; so does the deepest chord over a short deep notch at a tail corner (sedan 437
- * with a contact shadow 4.06 -> 2.38, coupe 1013 5.35 -> 1.18). With the frames where a far or most outward chord went out over a gradual
- * deck, a windscreen's concave foot or a shallower dip while the tries were looser
- * (sedans 310 with a contact shadow, 420 and 539 with one, SUVs 307 with one and 407,
- * coupes 424 and 734: 3.1-3.4 px). */
+ * with a contact shadow 4.06 -> 2.38, coupe 1013 5.35 -> 1.18). With the frames where a
+ * far or most outward chord went out over a gradual deck, a windscreen's concave foot or
+ * a shallower dip while the tries were looser (sedans 310 with a contact shadow, 420 and
+ * 539 with one, SUVs 307 with one and 407, coupes 424 and 734: 3.1-3.4 px). And sedan
+ * 1493, whose rear window's concave foot made two marks from which the late start
+ * reached a band's notch 85 points on, its chord 3 px out over the concave outline
+ * between (3.19 -> 2.19 px): the long reach bridges the dip its marks make. */
 static void deck_ends(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 530, 0}, {0, 530, 1}, {0, 721, 0}, {0, 721, 1}, {0, 607, 0},
+    static const int cases[][3] = {{0, 530, 0}, {0, 530, 1}, {0, 721, 0}, {0, 721, 1},  {0, 607, 0},
                                    {0, 607, 1}, {0, 809, 1}, {0, 437, 1}, {3, 1013, 0}, {0, 310, 1},
-                                   {0, 420, 0}, {0, 539, 1}, {2, 307, 1}, {2, 407, 0}, {3, 424, 0},
-                                   {3, 734, 0}, {0, 809, 0}, {0, 811, 0}};
+                                   {0, 420, 0}, {0, 539, 1}, {2, 307, 1}, {2, 407, 0},  {3, 424, 0},
+                                   {3, 734, 0}, {0, 809, 0}, {0, 811, 0}, {0, 1493, 0}};
     grey_cases("deck ends", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
@@ -373,16 +376,18 @@ static void tinted_notches(void **state)
     grey_cases("tinted notches", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
-/* An S-shaped bridge whose outward lobe lies over the backdrop goes onto its chord there
+/* An S-shaped bridge whose outward lobe lies over the backdrop goes onto its chord
  * (sedan 1106 with a contact shadow, 3.68 -> 1.26 px: the outline runs 1 px inside the
- * chord, the lobe 2.6 px out); with the frames where the outline does bulge out along
+ * chord, the lobe 2.6 px out), the whole bridge, its inward lobe too (coupe 1310, the
+ * inward lobe 3.59 px under a straight fastback while only the outward one went onto
+ * the chord: 2.43 px); with the frames where the outline does bulge out along
  * such a lobe, whose band differs from the backdrop there by 3-4/255 (sedans 607 and 809
  * with a contact shadow: held to the chord, 2.97 and 2.81 px), and a coupe whose band at
  * the backdrop's brightness the lobe's test must leave (437: 2.74 px with a looser one). */
 static void bridge_lobes(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 1106, 1}, {0, 607, 1}, {0, 809, 1}, {3, 437, 0}};
+    static const int cases[][3] = {{0, 1106, 1}, {0, 607, 1}, {0, 809, 1}, {3, 437, 0}, {3, 1310, 0}};
     grey_cases("bridge lobes", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
@@ -416,13 +421,17 @@ static void side_pockets(void **state)
  * cases, 7.69 and 7.88 -> 1.41 and 1.61 px). And a grey band with no tint to tell it,
  * 3.5/255 brighter than the backdrop round the corner, told by its faint step (coupe
  * 1362, both cases, 8.54 and 5.31 -> 1.19 and 1.49 px), with coupe 1222, whose corner
- * is its own (3.21 px where a dip 4.5 px inside its chord had the chroma's say). */
+ * is its own (3.21 px where a dip 4.5 px inside its chord had the chroma's say). And
+ * sedan 1451 with a contact shadow, its band 3.8/255 brighter, the curve in the tint's
+ * JPEG bleed with the body's dark rim 1.5 px inside it (3.25 -> 1.40 px), and coupe
+ * 1501, whose contour came up out of the band onto a straight deck 23 points before
+ * the corner, the corner's curve 3.6 px out over the backdrop above it (3.58 -> 1.37). */
 static void band_corners(void **state)
 {
     (void)state;
     static const int cases[][3] = {{3, 707, 0},  {0, 426, 0},  {0, 633, 0},  {3, 314, 0},  {3, 314, 1},  {0, 505, 1},
                                    {3, 1092, 0}, {3, 1296, 0}, {3, 1358, 0}, {3, 1358, 1}, {0, 1387, 0}, {3, 1344, 0},
-                                   {3, 1344, 1}, {3, 1362, 0}, {3, 1362, 1}, {3, 1222, 0}};
+                                   {3, 1344, 1}, {3, 1362, 0}, {3, 1362, 1}, {3, 1222, 0}, {0, 1451, 1}, {3, 1501, 0}};
     grey_cases("band corners", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
