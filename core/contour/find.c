@@ -1681,10 +1681,11 @@ static float chroma_project(const float *c, const float *cb, const float *d, flo
     return v / (dd * dd);
 }
 
-/* The samples band_inside and backdrop_half_way take on the frame ch (nc planes) along
- * the line inwards from the point x, y along the unit normal nx, ny (pointing in), each
- * averaged over 7 px across the line: the backdrop 4 to 6 px out, half way down to depth
- * px, and the body 3 px past depth, as its chroma less the backdrop's */
+/* The samples band_inside, luma_band_inside and backdrop_half_way take on the frame ch
+ * (nc planes) along the line inwards from the point x, y along the unit normal nx, ny
+ * (pointing in), each averaged over 7 px across the line: the backdrop 4 to 6 px out,
+ * half way down to depth px, and the body 3 px past depth, as its chroma less the
+ * backdrop's */
 typedef struct {
     float back[4], lk; /* the backdrop's chroma and luminance */
     float half[4], lh; /* half way's */
@@ -1760,15 +1761,11 @@ static int luma_band_inside(const mc_plane *ch, int nc, double x, double y, doub
 {
     const float LO = 2.5f / 255, HI = 8.0f / 255, RISEN = 0.3f;
     const double NEAR = 1.5;
-    float c[4], lu, lk = 0, lb, l1;
-    for (int s = 4; s <= 6; s++) {
-        chroma_across(ch, nc, x, y, nx, ny, -ny, nx, -s, c, &lu);
-        lk += lu / 3;
-    }
-    chroma_across(ch, nc, x, y, nx, ny, -ny, nx, 0.5 * depth, c, &lb);
+    const band_probe b = probe_band(ch, nc, x, y, nx, ny, depth);
+    float c[4], l1;
     chroma_across(ch, nc, x, y, nx, ny, -ny, nx, NEAR, c, &l1);
-    const float rise = lb - lk;
-    return rise >= LO && rise <= HI && l1 - lk >= RISEN * rise;
+    const float rise = b.lh - b.lk;
+    return rise >= LO && rise <= HI && l1 - b.lk >= RISEN * rise;
 }
 
 /* Whether the frame ch (nc planes) inwards of the point x, y along the unit normal nx, ny
