@@ -2636,9 +2636,11 @@ typedef struct {
 /* How the dip's points i+1..j-1 of P lie against the curve sampled in hx, hy (tangents
  * tx, ty; CURVE_M + 1 samples); sg, the outline's orientation, tells inside from out.
  * At the first point farther outside than out_stop it stops, cut set: the callers take
- * no bridge whose dip lies that far out. */
+ * no bridge whose dip lies that far out. Points marked in blip (may be NULL) that lie
+ * outside the curve are passed over (bridge_notches' blips). */
 MC_VEC static dip_depth dip_against_curve(const double *P, long i, long j, const double *hx, const double *hy,
-                                          const double *tx, const double *ty, double sg, double out_stop)
+                                          const double *tx, const double *ty, double sg, double out_stop,
+                                          const unsigned char *blip)
 {
     dip_depth r = {0, 0, 0, -1, -1, 0, 0};
     double d1 = 0, d2 = 0;
@@ -2666,6 +2668,8 @@ MC_VEC static dip_depth dip_against_curve(const double *P, long i, long j, const
                 sb++;
         dmin = sqrt(dmin);
         double side = sg * (tx[sb] * (qy - hy[sb]) - ty[sb] * (qx - hx[sb]));
+        if (side <= 0 && blip && blip[q])
+            continue;
         if (side > 0) {
             if (dmin > r.depth) {
                 r.q = q;
@@ -2775,7 +2779,7 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
                 continue;
             double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
             bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
-            const dip_depth d = dip_against_curve(P, i, j, hx, hy, tx, ty, sg, OUT);
+            const dip_depth d = dip_against_curve(P, i, j, hx, hy, tx, ty, sg, OUT, NULL);
             if (d.cut || d.depth < DEPTH || d.outside > OUT || d.steep < STEEP || d.q < 0)
                 continue;
             /* inwards from the curve to the deepest point and on */
@@ -2787,7 +2791,7 @@ static int corner_in_band(const double *P, long n, const unsigned char *dent, lo
             /* and where the contour has come up again, half way from the deepest point to j,
              * the curve is not out over the backdrop */
             const long mq = (d.q + j) / 2;
-            const dip_depth e = dip_against_curve(P, mq - 1, mq + 1, hx, hy, tx, ty, sg, INFINITY);
+            const dip_depth e = dip_against_curve(P, mq - 1, mq + 1, hx, hy, tx, ty, sg, INFINITY, NULL);
             if (e.q >= 0 && e.depth >= UP_DEPTH) {
                 const double ux = P[2 * mq] - hx[e.s], uy = P[2 * mq + 1] - hy[e.s];
                 if (backdrop_half_way(ch, nc, ox + hx[e.s], oy + hy[e.s], ux / e.depth, uy / e.depth, e.depth))
@@ -2936,6 +2940,18 @@ static int lobe_over_backdrop(const mc_plane *ch, int nc, double ox, double oy, 
  * the corner's).
  * A bridge whose curve is an S with its outward lobe over the backdrop of the frame ch
  * (nch planes, xy's origin in it ox, oy; NULL: no frame) is its chord (lobe_over_backdrop).
+ * A dip that none of the tries bridges is tried again passing over its blips: a point 1
+ * px or more outside the line through the points 2 before and 2 after it, those two on
+ * the line through the points 4 before and 4 after to 0.5 px (a kink of the snake's on
+ * a straight flank, not the outline's own). Coupe 1183 with a contact shadow: two
+ * points 1.5-2 px out on a straight deck, just past the dip's first mark, cut every
+ * chord over a dip 3.6 px under the deck (3.59 -> 1.60 px). Tried once only, after the
+ * rest: passing over them in the first try, a shorter bridge took the place of a
+ * longer one (sedan 1473 with a contact shadow 1.47 -> 2.26 px), and without the
+ * flanks on one line a zigzag's corner counted, the curve then bowing out 2 px (sedan
+ * 1115 1.46 -> 2.01). Over the blips the curve must lie within 0.5 px of its chord: on
+ * a deck already out past the outline, one bowed out further (sedan 616 with a contact
+ * shadow 1.43 -> 2.35 px).
  * *pxy (capacity *cap points) may be reallocated; returns the new count. */
 static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing, const unsigned char *keep,
                              int strict_long, int decks, const mc_plane *ch, int nch, double ox, double oy)
@@ -2944,7 +2960,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
               SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5),
               SC = (int)(48 / spacing + 0.5);
     const int E = 5, EL = 16, M = CURVE_M, FK = 8;
-    const double FIT_FLAT = 1.2, FIT_DOT = 0.98;
+    const double FIT_FLAT = 1.2, FIT_DOT = 0.98, BLIP_BULGE = 0.5;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
@@ -2988,6 +3004,23 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
 #undef PX
 #undef PY
     const double *P = rot;
+    unsigned char *blip = calloc(n, 1); /* the blips (see above) */
+    if (!blip) {
+        free(dent);
+        free(rot);
+        free(out);
+        free(cand);
+        return n;
+    }
+    for (long q = 4; q + 4 < (long)n; q++) {
+        const double ax = P[2 * (q - 2)], ay = P[2 * (q - 2) + 1], lx = P[2 * (q + 2)] - ax,
+                     ly = P[2 * (q + 2) + 1] - ay, ll = hypot(lx, ly);
+        const double cx = P[2 * (q - 4)], cy = P[2 * (q - 4) + 1], mx = P[2 * (q + 4)] - cx,
+                     my = P[2 * (q + 4) + 1] - cy, ml = hypot(mx, my);
+        blip[q] = ll > 0 && ml > 0 && -sg * (lx * (P[2 * q + 1] - ay) - ly * (P[2 * q] - ax)) / ll >= 1.0 &&
+                  fabs(mx * (ay - cy) - my * (ax - cx)) / ml < 0.5 &&
+                  fabs(mx * (P[2 * (q + 2) + 1] - cy) - my * (P[2 * (q + 2)] - cx)) / ml < 0.5;
+    }
     size_t m = 0, ocap = n + 64, mlast = 0, bridged = 0; /* out[mlast] is rot's point qlast; those after it follow one to one */
     long k = 0, qlast = 0;
     while (k < (long)n && m + 2 < ocap) {
@@ -3013,134 +3046,156 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         size_t nc = 0;
         /* stage 0: as the dip is; 1: fitted flanks (the top); 2: the long reach (the top);
          * 3: the long reach from further back (the top) */
-        for (int stage = 0; stage < (top2 ? 4 : 1) && (bi < 0 || bfar); stage++) {
-            if (bfar && stage != 2) /* after a far first try only the long reach's deepest chord can win */
-                continue;
-            const int top = stage ? 1 : top0;
-            const int Sg = stage >= 2 ? SL : top ? (stage || !decks ? ST : SG) : S;
-            const double flat = top ? 0.9 : 0.6;
-            const int Sd = stage >= 2 ? SG : top ? ST : S; /* the marks that make one dip: the long reach's 64 px */
-            g1 = k;
-            for (long q = k + 1; q < (long)n - R && q - g1 <= Sd / 2 && q - g0 <= Sd; q++)
-                if (dent[q] == 1)
-                    g1 = q;
-            if (!stage)
-                g1s = g1;
-            for (long i = g0 - 1; i >= g0 - (stage == 3 ? EL : E) && i >= qlast; i--)
-                for (long j = g1 + 1; j - i <= Sg && j < (long)n - F; j++) {
-                    double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
-                    double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
-                    double fx = P[2 * (j + F)] - jx, fy = P[2 * (j + F) + 1] - jy, fl = hypot(fx, fy);
-                    double L = hypot(jx - ix, jy - iy);
-                    if (bl <= 0 || fl <= 0 || L <= 0)
-                        continue;
-                    bx /= bl; by /= bl; fx /= fl; fy /= fl;
-                    int straight = 1;
-                    for (long q = 1; q < F && straight; q++) {
-                        double db = fabs(bx * (P[2 * (i - q) + 1] - iy) - by * (P[2 * (i - q)] - ix));
-                        double df = fabs(fx * (P[2 * (j + q) + 1] - jy) - fy * (P[2 * (j + q)] - jx));
-                        straight = db < flat && df < flat;
-                    }
-                    if (!straight && stage && j + FK < (long)n) {
-                        double ux, uy, vx, vy;
-                        double rb = flank_line(P, i - FK, i, &ux, &uy), rf = flank_line(P, j, j + FK, &vx, &vy);
-                        if (rb < FIT_FLAT && rf < FIT_FLAT && ux * vx + uy * vy >= FIT_DOT) {
-                            straight = 1;
-                            bx = ux; by = uy; fx = vx; fy = vy;
+        for (int pass = 0; pass < 2 && bi < 0; pass++) { /* 1: over the blips, if any near */
+            const unsigned char *skip = pass ? blip : NULL;
+            if (pass) {
+                int any = 0;
+                for (long q = g0 - EL > qlast ? g0 - EL : qlast; q < g1s + SL && q < (long)n && !any; q++)
+                    any = blip[q];
+                if (!any)
+                    break;
+            }
+            for (int stage = 0; stage < (top2 ? 4 : 1) && (bi < 0 || bfar); stage++) {
+                if (bfar && stage != 2) /* after a far first try only the long reach's deepest chord can win */
+                    continue;
+                const int top = stage ? 1 : top0;
+                const int Sg = stage >= 2 ? SL : top ? (stage || !decks ? ST : SG) : S;
+                const double flat = top ? 0.9 : 0.6;
+                const int Sd = stage >= 2 ? SG : top ? ST : S; /* the marks that make one dip: the long reach's 64 px */
+                g1 = k;
+                for (long q = k + 1; q < (long)n - R && q - g1 <= Sd / 2 && q - g0 <= Sd; q++)
+                    if (dent[q] == 1)
+                        g1 = q;
+                if (!stage)
+                    g1s = g1;
+                for (long i = g0 - 1; i >= g0 - (stage == 3 ? EL : E) && i >= qlast; i--)
+                    for (long j = g1 + 1; j - i <= Sg && j < (long)n - F; j++) {
+                        double ix = P[2 * i], iy = P[2 * i + 1], jx = P[2 * j], jy = P[2 * j + 1];
+                        double bx = ix - P[2 * (i - F)], by = iy - P[2 * (i - F) + 1], bl = hypot(bx, by);
+                        double fx = P[2 * (j + F)] - jx, fy = P[2 * (j + F) + 1] - jy, fl = hypot(fx, fy);
+                        double L = hypot(jx - ix, jy - iy);
+                        if (bl <= 0 || fl <= 0 || L <= 0)
+                            continue;
+                        bx /= bl;
+                        by /= bl;
+                        fx /= fl;
+                        fy /= fl;
+                        int straight = 1;
+                        for (long q = 1; q < F && straight; q++) {
+                            double db = fabs(bx * (P[2 * (i - q) + 1] - iy) - by * (P[2 * (i - q)] - ix));
+                            double df = fabs(fx * (P[2 * (j + q) + 1] - jy) - fy * (P[2 * (j + q)] - jx));
+                            straight = db < flat && df < flat;
+                        }
+                        if (!straight && stage && j + FK < (long)n) {
+                            double ux, uy, vx, vy;
+                            double rb = flank_line(P, i - FK, i, &ux, &uy), rf = flank_line(P, j, j + FK, &vx, &vy);
+                            if (rb < FIT_FLAT && rf < FIT_FLAT && ux * vx + uy * vy >= FIT_DOT) {
+                                straight = 1;
+                                bx = ux;
+                                by = uy;
+                                fx = vx;
+                                fy = vy;
+                            }
+                        }
+                        if (stage >= 2 && bx * fx + by * fy < FIT_DOT)
+                            continue;
+                        for (long q = i; q <= j && straight; q++)
+                            straight = dent[q] != 2;
+                        if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
+                            continue;
+                        /* how deep the dip lies inside its chord: past 64 px only a deep dip, a
+                         * deck's dip sags inside its chord (the tries), a far first try's lies
+                         * 4 px in (these before the curve, which costs more) */
+                        const int far = decks && !stage && top && j - i > ST; /* the first try's reach past 40 px */
+                        const double in = inside_chord(P, i, j, sg);
+                        if ((j - i > SG && in < 6.0) || (stage && in < 3.0) || (far && in < 4.0))
+                            continue;
+                        double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
+                        bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
+                        /* (out_max below is 0.5 up to SG points: a dip farther out goes) */
+                        dip_depth dd =
+                            dip_against_curve(P, i, j, hx, hy, tx, ty, sg, j - i > SG ? INFINITY : 0.5, skip);
+                        if (dd.cut)
+                            continue;
+                        const double depth = dd.depth, outside = dd.outside, steep = dd.steep;
+                        if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
+                            continue;
+                        /* the long reach bridges this dip: its deepest point or its drop lies
+                         * among the dip's marks (to F points past the last), not at another
+                         * dip further on */
+                        if (stage >= 2 && dd.q > g1 + F && dd.sq > g1 + F)
+                            continue;
+                        const double ux = (jx - ix) / L, uy = (jy - iy) / L;
+                        double bulge = 0; /* how far the curve goes out past the chord */
+                        for (int s = 0; s <= M; s++)
+                            bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
+                        /* a corner rounder than the flanks' curve is no notch */
+                        if (depth >= 1.5 && steep < 2.5 &&
+                            bulge > fmax(1.5, (strict_long && !stage && j - i > S ? 1.0 : 1.75) * in))
+                            continue;
+                        if (far && (steep < 2.5 || bulge > fmax(1.5, 0.85 * in)))
+                            continue;
+                        if (skip && bulge > BLIP_BULGE) /* over a blip, near straight */
+                            continue;
+                        const double out_max = j - i > SG ? fmax(0.5, 0.1 * depth) : 0.5; /* its rough end */
+                        /* the shortest bridge, or where the dip runs along a deck (a far first try,
+                         * one on the top 4.5 px inside its chord, the long reach entered by a drop,
+                         * from the dip or from further back)
+                         * the one whose chord it lies deepest inside: its end is where the outline
+                         * comes out of the band, not on the band's edge */
+                        const int by_in =
+                            decks && (far || (!stage && top && in >= 4.5) || (stage >= 2 && steep >= 2.5));
+                        if (!(outside <= out_max && depth >= (stage ? 3.0 : 1.5)))
+                            continue;
+                        if (by_in) {
+                            if (nc < ccap)
+                                cand[nc++] = (deep_chord){i, j, in, far, {L * bx, L * by, L * fx, L * fy}};
+                        } else if (!bin && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
+                            best = depth;
+                            bi = i;
+                            bj = j;
+                            bT[0] = L * bx;
+                            bT[1] = L * by;
+                            bT[2] = L * fx;
+                            bT[3] = L * fy;
                         }
                     }
-                    if (stage >= 2 && bx * fx + by * fy < FIT_DOT)
-                        continue;
-                    for (long q = i; q <= j && straight; q++)
-                        straight = dent[q] != 2;
-                    if (!straight || sg * (bx * fy - by * fx) < -0.1 || bx * fx + by * fy < -0.34)
-                        continue;
-                    /* how deep the dip lies inside its chord: past 64 px only a deep dip, a
-                     * deck's dip sags inside its chord (the tries), a far first try's lies
-                     * 4 px in (these before the curve, which costs more) */
-                    const int far = decks && !stage && top && j - i > ST; /* the first try's reach past 40 px */
-                    const double in = inside_chord(P, i, j, sg);
-                    if ((j - i > SG && in < 6.0) || (stage && in < 3.0) || (far && in < 4.0))
-                        continue;
-                    double hx[CURVE_M + 1], hy[CURVE_M + 1], tx[CURVE_M + 1], ty[CURVE_M + 1];
-                    bridge_curve(ix, iy, jx, jy, L, bx, by, fx, fy, hx, hy, tx, ty);
-                    /* (out_max below is 0.5 up to SG points: a dip farther out goes) */
-                    dip_depth dd = dip_against_curve(P, i, j, hx, hy, tx, ty, sg, j - i > SG ? INFINITY : 0.5);
-                    if (dd.cut)
-                        continue;
-                    const double depth = dd.depth, outside = dd.outside, steep = dd.steep;
-                    if (stage && steep < 1.6) /* no drop: a rough run, not a band's dip */
-                        continue;
-                    /* the long reach bridges this dip: its deepest point or its drop lies
-                     * among the dip's marks (to F points past the last), not at another
-                     * dip further on */
-                    if (stage >= 2 && dd.q > g1 + F && dd.sq > g1 + F)
-                        continue;
-                    const double ux = (jx - ix) / L, uy = (jy - iy) / L;
-                    double bulge = 0; /* how far the curve goes out past the chord */
-                    for (int s = 0; s <= M; s++)
-                        bulge = fmax(bulge, -sg * (ux * (hy[s] - iy) - uy * (hx[s] - ix)));
-                    /* a corner rounder than the flanks' curve is no notch */
-                    if (depth >= 1.5 && steep < 2.5 &&
-                        bulge > fmax(1.5, (strict_long && !stage && j - i > S ? 1.0 : 1.75) * in))
-                        continue;
-                    if (far && (steep < 2.5 || bulge > fmax(1.5, 0.85 * in)))
-                        continue;
-                    const double out_max = j - i > SG ? fmax(0.5, 0.1 * depth) : 0.5; /* its rough end */
-                    /* the shortest bridge, or where the dip runs along a deck (a far first try,
-                     * one on the top 4.5 px inside its chord, the long reach entered by a drop,
-                     * from the dip or from further back)
-                     * the one whose chord it lies deepest inside: its end is where the outline
-                     * comes out of the band, not on the band's edge */
-                    const int by_in =
-                        decks && (far || (!stage && top && in >= 4.5) || (stage >= 2 && steep >= 2.5));
-                    if (!(outside <= out_max && depth >= (stage ? 3.0 : 1.5)))
-                        continue;
-                    if (by_in) {
-                        if (nc < ccap)
-                            cand[nc++] = (deep_chord){i, j, in, far, {L * bx, L * by, L * fx, L * fy}};
-                    } else if (!bin && (bi < 0 || j - i < bj - bi || (j - i == bj - bi && depth > best))) {
-                        best = depth;
-                        bi = i;
-                        bj = j;
-                        bT[0] = L * bx; bT[1] = L * by; bT[2] = L * fx; bT[3] = L * fy;
-                    }
+                if (nc) {
+                    /* the deepest chord (the first found on a tie); then, from its start, the
+                     * shortest within 0.15 px of its depth if 4 points or more shorter: past
+                     * where the chord touches the outline the depth creeps up by noise, and
+                     * a straight deck's end slid into the tail's corner, its curve 3-4 px out
+                     * (sedan 517 with a contact shadow 3.27 -> 2.46 px, coupe 721 with one
+                     * 3.52 -> 1.38) */
+                    const double tol = 0.15;
+                    const long gap = 4;
+                    size_t w = 0;
+                    for (size_t c = 1; c < nc; c++)
+                        if (cand[c].in > cand[w].in)
+                            w = c;
+                    bfar = cand[w].far; /* a far first try's: the long reach may go deeper */
+                    size_t v = w;
+                    for (size_t c = 0; c < nc; c++)
+                        if (cand[c].i == cand[w].i && cand[c].in >= cand[w].in - tol && cand[c].j <= cand[w].j - gap &&
+                            cand[c].j < cand[v].j)
+                            v = c;
+                    bin = 1; /* no shortest bridge wins from here on */
+                    bi = cand[v].i;
+                    bj = cand[v].j;
+                    memcpy(bT, cand[v].T, sizeof bT);
                 }
-            if (nc) {
-                /* the deepest chord (the first found on a tie); then, from its start, the
-                 * shortest within 0.15 px of its depth if 4 points or more shorter: past
-                 * where the chord touches the outline the depth creeps up by noise, and
-                 * a straight deck's end slid into the tail's corner, its curve 3-4 px out
-                 * (sedan 517 with a contact shadow 3.27 -> 2.46 px, coupe 721 with one
-                 * 3.52 -> 1.38) */
-                const double tol = 0.15;
-                const long gap = 4;
-                size_t w = 0;
-                for (size_t c = 1; c < nc; c++)
-                    if (cand[c].in > cand[w].in)
-                        w = c;
-                bfar = cand[w].far; /* a far first try's: the long reach may go deeper */
-                size_t v = w;
-                for (size_t c = 0; c < nc; c++)
-                    if (cand[c].i == cand[w].i && cand[c].in >= cand[w].in - tol && cand[c].j <= cand[w].j - gap &&
-                        cand[c].j < cand[v].j)
-                        v = c;
-                bin = 1; /* no shortest bridge wins from here on */
-                bi = cand[v].i;
-                bj = cand[v].j;
-                memcpy(bT, cand[v].T, sizeof bT);
             }
-        }
-        if (top2 && ch) { /* a dip round the top's corner under a band (see corner_in_band) */
-            long ci = -1, cj = -1;
-            double cT[4] = {0, 0, 0, 0}, cin = 0;
-            const double in0 = bi >= 0 ? inside_chord(P, bi, bj, sg) : -1e30;
-            if (corner_in_band(P, (long)n - R, dent, g0 - EL > qlast ? g0 - EL : qlast, g0 - 1, g1s + 1, SC, sg, ch,
-                               nch, ox, oy, &ci, &cj, cT, &cin) &&
-                cin > in0) {
-                bi = ci;
-                bj = cj;
-                memcpy(bT, cT, sizeof bT);
+            if (!pass && top2 && ch) { /* a dip round the top's corner under a band (see corner_in_band) */
+                long ci = -1, cj = -1;
+                double cT[4] = {0, 0, 0, 0}, cin = 0;
+                const double in0 = bi >= 0 ? inside_chord(P, bi, bj, sg) : -1e30;
+                if (corner_in_band(P, (long)n - R, dent, g0 - EL > qlast ? g0 - EL : qlast, g0 - 1, g1s + 1, SC, sg, ch,
+                                   nch, ox, oy, &ci, &cj, cT, &cin) &&
+                    cin > in0) {
+                    bi = ci;
+                    bj = cj;
+                    memcpy(bT, cT, sizeof bT);
+                }
             }
         }
         if (bi < 0) { /* no notch here: on past the group, as the first stage saw it */
@@ -3174,6 +3229,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
         bridged++;
     }
     free(dent);
+    free(blip);
     free(rot);
     free(cand);
     if (!bridged || m + 2 >= ocap) { /* none, or out of room: the contour as it was */
@@ -3197,9 +3253,13 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
  * runs on about a pixel a point meanwhile), go (a contour about a pixel apart has no
  * such jumps). Up to 19 points go where all of them lie inside the chord from the
  * point before to the point after: the polish followed a band's edge into the object
- * (a longer run out of it may be the object's own, a roof rail). Returns the new count. */
+ * (a longer run out of it may be the object's own, a roof rail). The point before the
+ * jump goes too where it lies 2 px or more inside the chord from the point before it to
+ * the point after the excursion: the polish's first step off the outline (coupe 1247's
+ * tail corner under a band, 3.2 px inside; 3.18 -> 1.79 px). Returns the new count. */
 static size_t drop_excursions(double *xy, size_t n)
 {
+    const double SPIKE = 2.0;
     if (n < 32)
         return n;
     const double sg = orientation(xy, n);
@@ -3219,6 +3279,12 @@ static size_t drop_excursions(double *xy, size_t n)
                     inside = sg * (bx * (xy[2 * q + 1] - xy[2 * i + 1]) - by * (xy[2 * q] - xy[2 * i])) > 0;
                 if (!inside)
                     break;
+                if (m >= 2) { /* the point before the jump, 2 px or more into the object off the chord on */
+                    const double ax = xy[2 * (m - 2)], ay = xy[2 * (m - 2) + 1], cx = xy[2 * j] - ax,
+                                 cy = xy[2 * j + 1] - ay, cl = hypot(cx, cy);
+                    if (cl > 0 && sg * (cx * (xy[2 * (m - 1) + 1] - ay) - cy * (xy[2 * (m - 1)] - ax)) / cl >= SPIKE)
+                        m--;
+                }
                 i = j - 1; /* on from j */
                 break;
             }

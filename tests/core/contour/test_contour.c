@@ -297,13 +297,16 @@ static void grey_cases(const char *name, const int (*cases)[3], int n, int want)
  * backdrop (631 with a contact shadow, 3.04 -> 1.69 px since those tries want the dip's
  * points 3 px inside its chord). And a sedan's deck where the band meets the outline
  * over 73 px, too long for a 64 px reach, the dip's rough end 0.6 px out past the curve
- * (1029 without and with a contact shadow, 9.35 and 9.48 px before). */
+ * (1029 without and with a contact shadow, 9.35 and 9.48 px before). And a coupe's
+ * straight deck whose dip a blip cut off from its flanks, two points 2 px out just past
+ * its first mark (1183 with a contact shadow, 3.59 px before): it is tried again
+ * passing over the blip. */
 static void top_dips(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0}, {0, 428, 0}, {3, 333, 1},
-                                   {0, 310, 0}, {3, 514, 0}, {3, 528, 0}, {3, 539, 0}, {3, 530, 1},
-                                   {0, 528, 1}, {3, 631, 1}, {0, 1029, 0}, {0, 1029, 1}};
+    static const int cases[][3] = {{3, 310, 0}, {3, 435, 0}, {3, 437, 0},  {0, 428, 0},  {3, 333, 1},
+                                   {0, 310, 0}, {3, 514, 0}, {3, 528, 0},  {3, 539, 0},  {3, 530, 1},
+                                   {0, 528, 1}, {3, 631, 1}, {0, 1029, 0}, {0, 1029, 1}, {3, 1183, 1}};
     grey_cases("dips on the top", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
@@ -355,12 +358,14 @@ static void bridges_off_backdrop(void **state)
 
 /* where the polish follows a band's edge into a grey body and jumps back out: 12 or more
  * points inside the chord over the jumps, on the tails of two coupes (511 and 412), both
- * with a contact shadow (10.1 and 8.0 px before they were dropped) */
+ * with a contact shadow (10.1 and 8.0 px before they were dropped); and the point before
+ * the jump, the polish's first step off the outline, 3.2 px inside the chord past it
+ * (coupe 1247's tail corner: 3.18 px before it went too) */
 static void band_excursions(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{3, 511, 1}, {3, 412, 1}};
-    grey_cases("band excursions", cases, 2, 0);
+    static const int cases[][3] = {{3, 511, 1}, {3, 412, 1}, {3, 1247, 0}};
+    grey_cases("band excursions", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
 /* A notch of a few points where the contour dropped to a band's lower edge between two
