@@ -2960,7 +2960,7 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
               SL = (int)((decks ? 96 : 80) / spacing + 0.5), SG = (int)(64 / spacing + 0.5),
               SC = (int)(48 / spacing + 0.5);
     const int E = 5, EL = 16, M = CURVE_M, FK = 8;
-    const double FIT_FLAT = 1.2, FIT_DOT = 0.98, BLIP_BULGE = 0.5;
+    const double FIT_FLAT = 1.2, FIT_DOT = 0.98, BLIP_OUT = 1.0, BLIP_LINE = 0.5, BLIP_BULGE = 0.5;
     double *xy = *pxy;
     if (n < (size_t)(4 * (S + 2 * E + F)))
         return n;
@@ -3017,9 +3017,9 @@ static size_t bridge_notches(double **pxy, size_t n, size_t *cap, double spacing
                      ly = P[2 * (q + 2) + 1] - ay, ll = hypot(lx, ly);
         const double cx = P[2 * (q - 4)], cy = P[2 * (q - 4) + 1], mx = P[2 * (q + 4)] - cx,
                      my = P[2 * (q + 4) + 1] - cy, ml = hypot(mx, my);
-        blip[q] = ll > 0 && ml > 0 && -sg * (lx * (P[2 * q + 1] - ay) - ly * (P[2 * q] - ax)) / ll >= 1.0 &&
-                  fabs(mx * (ay - cy) - my * (ax - cx)) / ml < 0.5 &&
-                  fabs(mx * (P[2 * (q + 2) + 1] - cy) - my * (P[2 * (q + 2)] - cx)) / ml < 0.5;
+        blip[q] = ll > 0 && ml > 0 && -sg * (lx * (P[2 * q + 1] - ay) - ly * (P[2 * q] - ax)) / ll >= BLIP_OUT &&
+                  fabs(mx * (ay - cy) - my * (ax - cx)) / ml < BLIP_LINE &&
+                  fabs(mx * (P[2 * (q + 2) + 1] - cy) - my * (P[2 * (q + 2)] - cx)) / ml < BLIP_LINE;
     }
     size_t m = 0, ocap = n + 64, mlast = 0, bridged = 0; /* out[mlast] is rot's point qlast; those after it follow one to one */
     long k = 0, qlast = 0;
