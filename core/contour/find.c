@@ -2076,17 +2076,30 @@ static size_t replace_runs(double *xy, size_t n, size_t run_max, size_t back, do
  * 7 px along the chord), projected on the difference between the body's chroma 2 to 3 px
  * in from the apex and the backdrop's 4 to 6 px out past the chord (6/255 or more apart),
  * is 0.5 or more. A notch into the backdrop, the outline's own, has the backdrop's chroma
- * there. The chord takes the run's place, points about spacing apart. Returns the new
- * count. */
+ * there. The chord takes the run's place, points about spacing apart.
+ * With corner, a second walk after the last spikes are gone: a notch where a band meets
+ * the rounded corner from the deck into the tail, its chord facing diagonally (the
+ * outward normal 37 to 60 degrees off straight up), may be a run of up to 16 points and
+ * 0.15 times its chord deep, where the corner is convex: the points 5 before and 5
+ * after the run lie inside the chord's line. Coupe 1399's tail corner: 15 points 3.9 px
+ * inside the outline, 2.3 px inside their chord (15.3 px), the band's tint there 0.74 of
+ * the body's (3.87 -> 1.59 px). On the first walk those limits took gentle sags along the
+ * decks, and chords from spikes that the next drop_spikes took away (sedan 1052's corner
+ * 1.63 -> 2.25 px, coupe 1167's 1.28 -> 3.29); without the convex flanks a chord cut the
+ * Rivian's concave step from its roof down to its deck, 5.9 px over the backdrop, a JPEG
+ * fringe there passing for the tint. Returns the new count. */
 typedef struct {
     const mc_plane *ch;
     int nc;
     double ox, oy, orient;
+    int corner;
+    size_t n;
 } notch_ctx;
 
 static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
-    const double H_MIN = 1.6, RATIO = 0.3, OUT_TOL = 0.5;
+    const double H_MIN = 1.6, OUT_TOL = 0.5, NY_CORNER = -0.8;
+    const size_t FLANK = 5;
     const float CHROMA_MIN = 6.0f / 255, TINT = 0.5f;
     const notch_ctx *k_ = vctx;
     const mc_plane *ch = k_->ch;
@@ -2098,8 +2111,9 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
     ux /= c;
     uy /= c;
     const double nx = k_->orient * uy, ny = -k_->orient * ux; /* the chord's outward normal */
-    if (ny > -0.5)
+    if (ny > -0.5 || (k_->corner && ny <= NY_CORNER))
         return 0;
+    const double RATIO = k_->corner ? 0.15 : 0.3;
     double hmax = 0, hmin = 0; /* inward of the chord */
     size_t ap = i;
     for (size_t q = i + 1; q < j; q++) {
@@ -2113,6 +2127,12 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
     }
     if (hmax < H_MIN || hmax < RATIO * c || hmin < -OUT_TOL)
         return 0;
+    if (k_->corner) { /* a convex corner: the points FLANK before and after lie inside the chord's line */
+        const size_t a = m - 1 - FLANK, b = j + FLANK;
+        if (m < FLANK + 1 || b >= k_->n || -((xy[2 * a] - x0) * nx + (xy[2 * a + 1] - y0) * ny) <= 0 ||
+            -((xy[2 * b] - x0) * nx + (xy[2 * b + 1] - y0) * ny) <= 0)
+            return 0;
+    }
     const double ax = xy[2 * ap] + k_->ox, ay = xy[2 * ap + 1] + k_->oy;
     float cm[4], co[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0}, cs[4], l, dd = 0, v = 0;
     chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, 0.5 * hmax, cm, &l);
@@ -2135,12 +2155,12 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
 }
 
 static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int nc, double ox, double oy,
-                                  double spacing)
+                                  double spacing, int corner)
 {
     if (n < 32 || nc < 3)
         return n;
-    notch_ctx ctx = {ch, nc, ox, oy, orientation(xy, n)};
-    return replace_runs(xy, n, 8, 0, spacing, tinted_notch, &ctx);
+    notch_ctx ctx = {ch, nc, ox, oy, orientation(xy, n), corner, n};
+    return replace_runs(xy, n, corner ? 16 : 8, corner ? 5 : 0, spacing, tinted_notch, &ctx);
 }
 
 /* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
@@ -3972,8 +3992,10 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 out->departed += reach_outer_step(res, nr, ch, nc, rx0, ry0, opened ? mcopy : NULL, w, h, sx, sy, 1);
                 /* and a bridge's curve bowed out over the backdrop goes back in onto a tint */
                 out->chroma_retreated = retreat_to_chroma(res, nr, ch, nc, rx0, ry0);
-                nr = fill_tinted_notches(res, nr, ch, nc, rx0, ry0, p.spacing_px);
+                nr = fill_tinted_notches(res, nr, ch, nc, rx0, ry0, p.spacing_px, 0);
                 nr = drop_spikes(res, nr, ch, nc, rx0, ry0, p.spacing_px, moved, 24, 1.5, INFINITY);
+                /* a band's notch in the tail's rounded corner, now that no spike is near */
+                nr = fill_tinted_notches(res, nr, ch, nc, rx0, ry0, p.spacing_px, 1);
                 free(moved);
             }
         }
