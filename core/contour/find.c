@@ -3382,6 +3382,43 @@ void mc_contour_workspace_free(mc_contour_workspace *ws)
 }
 
 /* carves 64-byte aligned blocks out of a workspace */
+/* Fills the gaps: where the rules above dropped points (an excursion, the point before
+ * its jump) the contour can jump 3-11 px from one point to the next. Each segment longer
+ * than 2 spacing gets points along it, evenly, about spacing apart, so that the contour
+ * is one point about every spacing of its length as mc_contour_find promises; no point
+ * moves. *pxy (capacity *cap points) may be reallocated; returns the new count (n where
+ * there is no room to be had). */
+static size_t fill_gaps(double **pxy, size_t n, size_t *cap, double spacing)
+{
+    const double *xy = *pxy;
+    size_t extra = 0;
+    for (size_t i = 0; i < n; i++) {
+        const size_t j = (i + 1) % n;
+        const double len = hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]);
+        if (len > 2 * spacing)
+            extra += (size_t)(len / spacing) - 1;
+    }
+    double *g = extra ? malloc(2 * (n + extra) * sizeof *g) : NULL;
+    if (!g)
+        return n;
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        const size_t j = (i + 1) % n;
+        const double x0 = xy[2 * i], y0 = xy[2 * i + 1], gx = xy[2 * j] - x0, gy = xy[2 * j + 1] - y0,
+                     len = hypot(gx, gy);
+        const size_t segs = len > 2 * spacing ? (size_t)(len / spacing) : 1;
+        for (size_t q = 0; q < segs; q++) {
+            g[2 * m] = x0 + gx * (double)q / (double)segs;
+            g[2 * m + 1] = y0 + gy * (double)q / (double)segs;
+            m++;
+        }
+    }
+    free(*pxy);
+    *pxy = g;
+    *cap = n + extra;
+    return m;
+}
+
 static void *carve(unsigned char **p, size_t bytes)
 {
     void *r = *p;
@@ -4011,6 +4048,7 @@ mc_status mc_contour_find_ws(const mc_plane *ch, int nc, const mc_plane *alpha, 
                 out->chroma_retreated = retA;
             }
         }
+        nr = fill_gaps(&res, nr, &rcap, p.spacing_px);
         for (size_t i = 0; i < nr; i++) {
             res[2 * i] += rx0;
             res[2 * i + 1] += ry0;

@@ -54,6 +54,20 @@ static size_t crossings(const double *xy, size_t n)
     return c;
 }
 
+/* the longest step from a point of the closed contour to the next: the contour is one
+ * point about every spacing_px (1 px by default) of its length, so 2 px at most (before,
+ * the points an excursion's drop took away left steps of up to 11 px: coupe 700's tail,
+ * and 8.4 px on coupe 1247's, held in band_excursions) */
+static double largest_step(const double *xy, size_t n)
+{
+    double s = 0;
+    for (size_t i = 0; i < n; i++) {
+        const size_t j = (i + 1) % n;
+        s = fmax(s, hypot(xy[2 * j] - xy[2 * i], xy[2 * j + 1] - xy[2 * i + 1]));
+    }
+    return s;
+}
+
 static studio_score run_frame(int style, int colour, unsigned seed, int shadow, int specular, int *ok)
 {
     studio p = {1280, 720, style, colour, seed, shadow, specular, 90, 0.008, 0.7, 0, 0, 0};
@@ -76,6 +90,7 @@ static studio_score run_frame(int style, int colour, unsigned seed, int shadow, 
     if (knots)
         print_message("  the contour crosses itself %zu times\n", knots);
     assert_int_equal(knots, 0);
+    assert_true(largest_step(r.xy, r.count) <= 2.0);
     print_message("%-9s %-4s seed %3u%s%s: mean %.3f px, p95 %.3f px, max %.3f px (%zu points)\n", style_name[style],
                   style == 4 ? "green" : colour_name[colour], seed, shadow ? " shadow" : "", specular ? " specular" : "",
                   sc.mean, sc.p95, sc.max, r.count);
@@ -136,6 +151,7 @@ static double scored_case(int style, int colour, unsigned seed, int contact, siz
                   sc.max, r.slit_px, r.departed, r.chroma_moved, r.chroma_retreated,
                   r.outer_reading ? ", the outer reading" : "");
     assert_int_equal(crossings(r.xy, r.count), 0);
+    assert_true(largest_step(r.xy, r.count) <= 2.0);
     assert_true(sc.mean < 0.5);
     assert_true(sc.p95 < 1.0);
     assert_true(sc.max < 3.0);
