@@ -2128,8 +2128,10 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
     if (hmax < H_MIN || hmax < RATIO * c || hmin < -OUT_TOL)
         return 0;
     if (k_->corner) { /* a convex corner: the points FLANK before and after lie inside the chord's line */
+        if (m < FLANK + 1 || j + FLANK >= k_->n)
+            return 0;
         const size_t a = m - 1 - FLANK, b = j + FLANK;
-        if (m < FLANK + 1 || b >= k_->n || -((xy[2 * a] - x0) * nx + (xy[2 * a + 1] - y0) * ny) <= 0 ||
+        if (-((xy[2 * a] - x0) * nx + (xy[2 * a + 1] - y0) * ny) <= 0 ||
             -((xy[2 * b] - x0) * nx + (xy[2 * b + 1] - y0) * ny) <= 0)
             return 0;
     }
@@ -3381,9 +3383,8 @@ void mc_contour_workspace_free(mc_contour_workspace *ws)
     ws->cap = 0;
 }
 
-/* carves 64-byte aligned blocks out of a workspace */
 /* Fills the gaps: where the rules above dropped points (an excursion, the point before
- * its jump) the contour can jump 3-11 px from one point to the next. Each segment longer
+ * its jump) the contour can jump 3-25 px from one point to the next. Each segment longer
  * than 2 spacing gets points along it, evenly, about spacing apart, so that the contour
  * is one point about every spacing of its length as mc_contour_find promises; no point
  * moves. *pxy (capacity *cap points) may be reallocated; returns the new count (n where
@@ -3419,6 +3420,7 @@ static size_t fill_gaps(double **pxy, size_t n, size_t *cap, double spacing)
     return m;
 }
 
+/* carves 64-byte aligned blocks out of a workspace */
 static void *carve(unsigned char **p, size_t bytes)
 {
     void *r = *p;
