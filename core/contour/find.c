@@ -2162,7 +2162,7 @@ static size_t fill_tinted_notches(double *xy, size_t n, const mc_plane *ch, int 
     if (n < 32 || nc < 3)
         return n;
     notch_ctx ctx = {ch, nc, ox, oy, orientation(xy, n), corner, n};
-    return replace_runs(xy, n, corner ? 16 : 8, corner ? 5 : 0, spacing, tinted_notch, &ctx);
+    return replace_runs(xy, n, corner ? 16 : 8, corner ? 5 /* tinted_notch's FLANK */ : 0, spacing, tinted_notch, &ctx);
 }
 
 /* Drops spikes: a short run of points (2 to run_max) that the polish or a chroma snap
