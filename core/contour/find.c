@@ -2079,11 +2079,13 @@ static size_t replace_runs(double *xy, size_t n, size_t run_max, size_t back, do
  * there. The chord takes the run's place, points about spacing apart.
  * With corner, a second walk after the last spikes are gone: a notch where a band meets
  * the rounded corner from the deck into the tail, its chord facing diagonally (the
- * outward normal 37 to 60 degrees off straight up), may be a run of up to 16 points and
+ * outward normal 37 to 70 degrees off straight up), may be a run of up to 16 points and
  * 0.15 times its chord deep, where the corner is convex: the points 5 before and 5
  * after the run lie inside the chord's line. Coupe 1399's tail corner: 15 points 3.9 px
  * inside the outline, 2.3 px inside their chord (15.3 px), the band's tint there 0.74 of
- * the body's (3.87 -> 1.59 px). On the first walk those limits took gentle sags along the
+ * the body's (3.87 -> 1.59 px); coupe 1491's, further down the corner: 10 points 3 px
+ * inside, 1.9 px inside their chord (12.2 px, facing 67 degrees off up: 3.02 -> 1.65 px;
+ * up to 60 degrees it missed it). On the first walk those limits took gentle sags along the
  * decks, and chords from spikes that the next drop_spikes took away (sedan 1052's corner
  * 1.63 -> 2.25 px, coupe 1167's 1.28 -> 3.29); without the convex flanks a chord cut the
  * Rivian's concave step from its roof down to its deck, 5.9 px over the backdrop, a JPEG
@@ -2098,7 +2100,7 @@ typedef struct {
 
 static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
-    const double H_MIN = 1.6, OUT_TOL = 0.5, NY_CORNER = -0.8;
+    const double H_MIN = 1.6, OUT_TOL = 0.5, NY_UP = -0.5, NY_CORNER = -0.8, NY_SIDE = -0.34;
     const size_t FLANK = 5;
     const float CHROMA_MIN = 6.0f / 255, TINT = 0.5f;
     const notch_ctx *k_ = vctx;
@@ -2111,7 +2113,7 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
     ux /= c;
     uy /= c;
     const double nx = k_->orient * uy, ny = -k_->orient * ux; /* the chord's outward normal */
-    if (ny > -0.5 || (k_->corner && ny <= NY_CORNER))
+    if (ny > (k_->corner ? NY_SIDE : NY_UP) || (k_->corner && ny <= NY_CORNER))
         return 0;
     const double RATIO = k_->corner ? 0.15 : 0.3;
     double hmax = 0, hmin = 0; /* inward of the chord */

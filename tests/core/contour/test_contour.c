@@ -392,11 +392,12 @@ static void band_excursions(void **state)
  * now wins (2.17 -> 1.65, 2.08 -> 2.11 and 1.96 -> 1.38 px). And a notch of 15 points
  * where a band meets the rounded corner into the tail, 0.15 times its chord deep (coupe
  * 1399, 3.87 -> 1.59 px: the corner's walk; on the first walk, before the spikes went,
- * coupe 1167, held in bridges_off_backdrop, went 1.28 -> 3.29 px). */
+ * coupe 1167, held in bridges_off_backdrop, went 1.28 -> 3.29 px), and one further down
+ * the corner, its chord facing 67 degrees off straight up (coupe 1491, 3.02 -> 1.65 px). */
 static void tinted_notches(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 1066, 0}, {3, 527, 1}, {2, 933, 0}, {3, 709, 1}, {3, 1399, 0}};
+    static const int cases[][3] = {{0, 1066, 0}, {3, 527, 1}, {2, 933, 0}, {3, 709, 1}, {3, 1399, 0}, {3, 1491, 0}};
     grey_cases("tinted notches", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
