@@ -2085,7 +2085,11 @@ static size_t replace_runs(double *xy, size_t n, size_t run_max, size_t back, do
  * inside the outline, 2.3 px inside their chord (15.3 px), the band's tint there 0.74 of
  * the body's (3.87 -> 1.59 px); coupe 1491's, further down the corner: 10 points 3 px
  * inside, 1.9 px inside their chord (12.2 px, facing 67 degrees off up: 3.02 -> 1.65 px;
- * up to 60 degrees it missed it). On the first walk those limits took gentle sags along the
+ * up to 60 degrees it missed it). A notch there 4 px or more and 0.4 times its chord
+ * deep is taken without the tint: a convex rounded corner does not fold in so sharply,
+ * and a band at the backdrop's brightness on a body with no tint leaves only the fold
+ * (coupe 1487's tail corner: 15 points, 4.5 px inside a 10.4 px chord, the body's chroma
+ * the backdrop's: 5.87 -> 1.76 px). On the first walk those limits took gentle sags along the
  * decks, and chords from spikes that the next drop_spikes took away (sedan 1052's corner
  * 1.63 -> 2.25 px, coupe 1167's 1.28 -> 3.29); without the convex flanks a chord cut the
  * Rivian's concave step from its roof down to its deck, 5.9 px over the backdrop, a JPEG
@@ -2100,7 +2104,8 @@ typedef struct {
 
 static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vctx)
 {
-    const double H_MIN = 1.6, OUT_TOL = 0.5, NY_UP = -0.5, NY_CORNER = -0.8, NY_SIDE = -0.34;
+    const double H_MIN = 1.6, OUT_TOL = 0.5, NY_UP = -0.5, NY_CORNER = -0.8, NY_SIDE = -0.34, DEEP = 4.0,
+                 DEEP_RATIO = 0.4;
     const size_t FLANK = 5;
     const float CHROMA_MIN = 6.0f / 255, TINT = 0.5f;
     const notch_ctx *k_ = vctx;
@@ -2137,6 +2142,8 @@ static int tinted_notch(const double *xy, size_t i, size_t j, size_t m, void *vc
             -((xy[2 * b] - x0) * nx + (xy[2 * b + 1] - y0) * ny) <= 0)
             return 0;
     }
+    if (k_->corner && hmax >= DEEP && hmax >= DEEP_RATIO * c) /* a fold no rounded corner has: no tint needed */
+        return 1;
     const double ax = xy[2 * ap] + k_->ox, ay = xy[2 * ap + 1] + k_->oy;
     float cm[4], co[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0}, cs[4], l, dd = 0, v = 0;
     chroma_across(ch, nc, ax, ay, nx, ny, ux, uy, 0.5 * hmax, cm, &l);

@@ -393,11 +393,14 @@ static void band_excursions(void **state)
  * where a band meets the rounded corner into the tail, 0.15 times its chord deep (coupe
  * 1399, 3.87 -> 1.59 px: the corner's walk; on the first walk, before the spikes went,
  * coupe 1167, held in bridges_off_backdrop, went 1.28 -> 3.29 px), and one further down
- * the corner, its chord facing 67 degrees off straight up (coupe 1491, 3.02 -> 1.65 px). */
+ * the corner, its chord facing 67 degrees off straight up (coupe 1491, 3.02 -> 1.65 px),
+ * and a fold there 4.5 px inside its 10.4 px chord under a band with no tint to tell it
+ * by (coupe 1487, 5.87 -> 1.76 px: taken by its depth alone). */
 static void tinted_notches(void **state)
 {
     (void)state;
-    static const int cases[][3] = {{0, 1066, 0}, {3, 527, 1}, {2, 933, 0}, {3, 709, 1}, {3, 1399, 0}, {3, 1491, 0}};
+    static const int cases[][3] = {{0, 1066, 0}, {3, 527, 1},  {2, 933, 0}, {3, 709, 1},
+                                   {3, 1399, 0}, {3, 1491, 0}, {3, 1487, 0}};
     grey_cases("tinted notches", cases, (int)(sizeof cases / sizeof cases[0]), 0);
 }
 
