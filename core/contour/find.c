@@ -2089,11 +2089,11 @@ static size_t replace_runs(double *xy, size_t n, size_t run_max, size_t back, do
  * deep is taken without the tint: a convex rounded corner does not fold in so sharply,
  * and a band at the backdrop's brightness on a body with no tint leaves only the fold
  * (coupe 1487's tail corner: 15 points, 4.5 px inside a 10.4 px chord, the body's chroma
- * the backdrop's: 5.87 -> 1.76 px). On the first walk those limits took gentle sags along the
- * decks, and chords from spikes that the next drop_spikes took away (sedan 1052's corner
- * 1.63 -> 2.25 px, coupe 1167's 1.28 -> 3.29); without the convex flanks a chord cut the
- * Rivian's concave step from its roof down to its deck, 5.9 px over the backdrop, a JPEG
- * fringe there passing for the tint. Returns the new count. */
+ * the backdrop's: 5.87 -> 1.76 px). On the first walk those limits took gentle sags
+ * along the decks, and chords from spikes that the next drop_spikes took away (sedan
+ * 1052's corner 1.63 -> 2.25 px, coupe 1167's 1.28 -> 3.29); without the convex flanks a
+ * chord cut the Rivian's concave step from its roof down to its deck, 5.9 px over the
+ * backdrop, a JPEG fringe there passing for the tint. Returns the new count. */
 typedef struct {
     const mc_plane *ch;
     int nc;
